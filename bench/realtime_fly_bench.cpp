@@ -17,6 +17,7 @@
 #include "sim/flight_session.h"
 #include "sim/scenario.h"
 #include "sim/snapshot_source.h"
+#include "sim/thread_priority.h"
 #include "ui/fly_window.h"
 
 namespace pheagle {
@@ -46,6 +47,9 @@ void run_flight(benchmark::State& state, bool window, bool busy_core) {
       o.width_px = 1024;
       o.height_px = 768;
       o.joystick.calibration_file = "/nonexistent/joysticks.toml";
+      // A/B runs of the display thread's settings:
+      if (const char* n = std::getenv("PHEAGLE_DISPLAY_NICE")) o.display_nice = std::atoi(n);
+      if (const char* r = std::getenv("PHEAGLE_READ_BEFORE_TICK")) o.read_stick_before_tick = std::atoi(r) != 0;
       win = std::make_unique<FlyWindow>(o, session.commands());
       session.bind_inceptors(&win->pilot(), &win->keys());
       session.set_publisher([&](const Simulation& s, const FlightStats& st) {
@@ -69,10 +73,11 @@ void run_flight(benchmark::State& state, bool window, bool busy_core) {
     spin = false;
     if (busy.joinable()) busy.join();
     FrameLatency fl;
-    double fps = 0;
+    double fps = 0, frames_late = 0;
     if (win) {
       fl = win->latency();
       fps = static_cast<double>(win->frames_drawn()) / r.wall_s;
+      frames_late = static_cast<double>(win->frames_missed());
       win->stop();
     }
     state.counters["lateness_p50_us"] = r.lateness_p50_us;
@@ -80,6 +85,7 @@ void run_flight(benchmark::State& state, bool window, bool busy_core) {
     state.counters["lateness_max_us"] = r.lateness_max_us;
     state.counters["lateness_max_at_s"] = r.lateness_max_at_s;
     state.counters["overruns"] = static_cast<double>(r.overruns);
+    state.counters["last_overrun_at_s"] = r.last_overrun_at_s;
     state.counters["resyncs"] = static_cast<double>(r.resyncs);
     state.counters["drift_ms"] = r.drift_ms;
     state.counters["step_us_mean"] = r.step_us_mean;
@@ -87,8 +93,12 @@ void run_flight(benchmark::State& state, bool window, bool busy_core) {
     state.counters["stick_output_ms"] = r.stick_to_output_ms_mean;
     state.counters["stick_frame_ms"] = fl.mean_ms;
     state.counters["stick_frame_max_ms"] = fl.max_ms;
+    state.counters["stick_frame_p99_ms"] = fl.p99_ms;
+    state.counters["stick_frame_max_at_s"] = fl.max_at_s;
     state.counters["fps"] = fps;
+    state.counters["frames_late"] = frames_late;  // presented after their display slot
     state.counters["fifo"] = r.fifo ? 1 : 0;
+    state.counters["locked_kB"] = static_cast<double>(locked_memory_kb());
   }
 }
 

@@ -45,6 +45,11 @@ std::int64_t FramePacer::slot_start(std::int64_t k) const {
   return anchor_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(k) * 1e9 / rate_hz_));
 }
 
+void FramePacer::align_grid_to(std::int64_t t_ns) {
+  pending_align_ = true;
+  align_ns_ = t_ns;
+}
+
 void FramePacer::set_rate_hz(double rate_hz) {
   check_rate(rate_hz);
   pending_rate_hz_ = rate_hz;
@@ -68,6 +73,17 @@ std::int64_t FramePacer::wait_for_slot() {
     slot_ = -1;
     rate_hz_ = pending_rate_hz_;
     pending_rate_hz_ = 0;
+  }
+  if (pending_align_) {
+    const std::int64_t old_next = slot_start(slot_ + 1);
+    const double period_ns = 1e9 / rate_hz_;
+    // 1 ns of slack: slot starts are rounded to whole ns, so a point of the
+    // same grid may sit a nanosecond before the old slot start.
+    const double m = std::ceil(static_cast<double>(old_next - align_ns_ - 1) / period_ns);
+    anchor_ns_ = align_ns_ + static_cast<std::int64_t>(std::llround(m * period_ns));
+    if (anchor_ns_ < old_next) anchor_ns_ = old_next;  // rounding: never earlier than the old grid's slot
+    slot_ = -1;
+    pending_align_ = false;
   }
   std::int64_t k = slot_ + 1;
   const std::int64_t now = clock_->now_ns();

@@ -74,6 +74,11 @@ class FramePacer {
   // Throws InputError like the constructor.
   void set_rate_hz(double rate_hz);
   double rate_hz() const { return rate_hz_; }
+  // Moves the grid, from the next slot on, to pass through t_ns (slots at
+  // t_ns + m / rate): the next slot starts at the first such point not
+  // before it would have (one slot grows by less than a period, none
+  // shrinks). The fly window puts slot starts just before sim ticks.
+  void align_grid_to(std::int64_t t_ns);
   double period_s() const { return 1.0 / rate_hz_; }
 
   std::uint64_t frames() const { return frames_; }            // frames presented
@@ -96,6 +101,8 @@ class FramePacer {
   std::int64_t slot_ = -1;      // index of the current slot on the grid
   std::int64_t slot_start_ns_ = 0, slot_end_ns_ = 0;
   double pending_rate_hz_ = 0;  // set_rate_hz takes effect at the next slot
+  bool pending_align_ = false;  // align_grid_to takes effect at the next slot
+  std::int64_t align_ns_ = 0;
   std::uint64_t frames_ = 0, missed_ = 0, skipped_ = 0;
   std::int64_t wake_late_ns_ = 0;
   std::array<std::int64_t, kHistory> render_ns_{};

@@ -169,14 +169,15 @@ void FlightSession::track_stick() {
   // The newest sample any inceptor block flies, and when it first shows.
   double newest = 0;
   for (const double* t : stick_times_) newest = std::max(newest, *t);
-  if (newest > last_stick_time_s_) {
-    last_stick_time_s_ = newest;
+  // Samples taken before the flight began (stats.started_at_s) are flown, not timed.
+  if (newest > last_stick_time_s_ && newest >= stats_.started_at_s) {
     const double ms = (static_cast<double>(monotonic_ns()) * 1e-9 - newest) * 1e3;
     ++stats_.stick_samples;
     stats_.stick_to_output_ms_last = ms;
     stats_.stick_to_output_ms_mean += (ms - stats_.stick_to_output_ms_mean) / static_cast<double>(stats_.stick_samples);
     stats_.stick_to_output_ms_max = std::max(stats_.stick_to_output_ms_max, ms);
   }
+  last_stick_time_s_ = std::max(last_stick_time_s_, newest);
   stats_.stick_sample_time_s = last_stick_time_s_;
 }
 
@@ -236,10 +237,15 @@ FlightStats FlightSession::run(const FlightRunOptions& o, const std::atomic<int>
   const std::int64_t start_ns = monotonic_ns();
   if (pacer) pacer->start();
   window_wall_start_s_ = static_cast<double>(start_ns) * 1e-9;
+  stats_.started_at_s = window_wall_start_s_;
   window_sim_start_s_ = sim_.time_s();
   if (publisher_) publisher_(sim_, stats_);
   while (stop.load(std::memory_order_relaxed) == 0) {
     if (o.duration_s > 0 && static_cast<double>(sim_.step_index() - first_step) * dt >= o.duration_s - 0.5 * dt) break;
+    if (pacer) {
+      stats_.tick_due_ns = pacer->deadline_ns();
+      stats_.tick_period_ns = std::llround(dt / stats_.time_scale * 1e9);
+    }
     const std::int64_t t0 = monotonic_ns();
     const bool ok = tick();
     const std::int64_t t1 = monotonic_ns();
@@ -249,6 +255,7 @@ FlightStats FlightSession::run(const FlightRunOptions& o, const std::atomic<int>
       const PaceResult p = pacer->wait(stats_.time_scale);
       lateness_us = p.lateness_us;
       stats_.drift_ms = p.drift_ms;
+      if (p.overrun) stats_.last_overrun_at_s = sim_.time_s();
       stats_.overruns = pacer->overruns();
       stats_.resyncs = pacer->resyncs();
     }

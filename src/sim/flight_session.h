@@ -51,6 +51,7 @@ struct FlightStats {
   double step_us_last = 0, step_us_mean = 0, step_us_max = 0;     // tick work: commands + step + observers
   double lateness_us_last = 0, lateness_p50_us = 0, lateness_p99_us = 0, lateness_max_us = 0;
   double lateness_max_at_s = 0;  // sim time of the worst wake-up (to find what stalled)
+  double last_overrun_at_s = -1; // sim time of the latest overrun (-1 = none)
   double drift_ms = 0;  // wall now minus the current deadline, at the last tick
   bool paused = false, frozen = false, fifo = false;
   bool crashed = false;       // a crashed_flag output is set: the loop paused itself
@@ -64,6 +65,13 @@ struct FlightStats {
   double stick_to_output_ms_last = 0, stick_to_output_ms_mean = 0, stick_to_output_ms_max = 0;
   long stick_samples = 0;
   double stick_sample_time_s = 0;  // monotonic time of the sample in use (for frame latency)
+  // Monotonic time the paced loop started: samples taken before it (while
+  // the flight was set up) wait for the first tick and are not counted.
+  double started_at_s = 0;
+  // The tick grid of a paced run: this tick's deadline and the period (ns,
+  // monotonic; period 0 = not paced), so the display can read the stick
+  // just before a tick (ui/input_poll_schedule.h).
+  std::int64_t tick_due_ns = 0, tick_period_ns = 0;
   std::array<char, 160> message{};  // the last command's result ("" = none)
 };
 

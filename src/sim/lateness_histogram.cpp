@@ -6,7 +6,7 @@
 namespace pheagle {
 
 void LatenessHistogram::add(double lateness_us) {
-  const double clamped = std::clamp(lateness_us, 0.0, static_cast<double>(kBins));
+  const double clamped = std::clamp(lateness_us / bin_us_, 0.0, static_cast<double>(bins_.size() - 1));
   ++bins_[static_cast<std::size_t>(clamped)];
   ++count_;
   max_us_ = std::max(max_us_, lateness_us);
@@ -18,9 +18,9 @@ double LatenessHistogram::percentile_us(double p) const {
   long seen = 0;
   for (std::size_t i = 0; i < bins_.size(); ++i) {
     seen += bins_[i];
-    if (seen >= want) return static_cast<double>(i);
+    if (seen >= want) return static_cast<double>(i) * bin_us_;
   }
-  return static_cast<double>(kBins);
+  return static_cast<double>(bins_.size() - 1) * bin_us_;
 }
 
 }  // namespace pheagle

@@ -1,14 +1,13 @@
 #include "sim/realtime_pacer.h"
 
-#include <pthread.h>
-#include <sched.h>
 #include <sys/prctl.h>
 
-#include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include <spdlog/spdlog.h>
 
+#include "sim/thread_priority.h"
 #include "sim/wall_clock.h"
 
 namespace pheagle {
@@ -17,19 +16,17 @@ RealtimePacer::RealtimePacer(double dt_s, bool try_fifo, int resync_periods)
     : dt_s_(dt_s), resync_periods_(resync_periods) {
   prctl(PR_SET_TIMERSLACK, 1UL, 0, 0, 0);
   if (try_fifo) {
-    sched_param sp{};
-    // Below the top: leave room for the kernel's own real-time threads.
-    sp.sched_priority = std::max(1, sched_get_priority_max(SCHED_FIFO) - 10);
-    fifo_ = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) == 0;
+    fifo_ = set_thread_fifo();
     if (!fifo_) spdlog::warn("real time: SCHED_FIFO refused; step timing may suffer while rendering shares the CPU");
+    if (!lock_process_memory()) {
+      static std::once_flag warned;
+      std::call_once(warned, [] { spdlog::warn("real time: memory not locked (mlockall refused); a page fault can stall a step"); });
+    }
   }
 }
 
 RealtimePacer::~RealtimePacer() {
-  if (fifo_) {
-    sched_param sp{};
-    pthread_setschedparam(pthread_self(), SCHED_OTHER, &sp);
-  }
+  if (fifo_) set_thread_normal();
 }
 
 void RealtimePacer::start() {

@@ -15,8 +15,9 @@
 // Real-time mode also asks for SCHED_FIFO (the step thread must win the CPU
 // from software rendering: reference/performance-notes.md measured p99
 // lateness 4.2 ms without it, 0.11 ms with it) and sets the timer slack to
-// 1 ns (the default 50 us adds to every wake-up); the destructor puts the
-// thread back to SCHED_OTHER.
+// 1 ns (the default 50 us adds to every wake-up), and locks the process's
+// resident memory (sim/thread_priority.h); the destructor puts the thread
+// back to SCHED_OTHER.
 #include <cstdint>
 
 #include "sim/lateness_histogram.h"

@@ -1,12 +1,15 @@
 #include "ui/fly_window.h"
 
 #include <SDL.h>
+#include <pthread.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <optional>
+
+#include <spdlog/spdlog.h>
 
 #include "hud/hud_layout.h"
 #include "io/desktop_inceptors.h"
@@ -16,6 +19,9 @@
 #include "render/png_io.h"
 #include "render/sdl_window_context.h"
 #include "render/view_presets.h"
+#include "sim/thread_priority.h"
+#include "sim/wall_clock.h"
+#include "ui/input_poll_schedule.h"
 #include "ui/instructor_panel.h"
 
 #ifdef PHEAGLE_HAVE_IMGUI
@@ -30,7 +36,35 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 constexpr std::array<const char*, 5> kViews{"front", "chase", "tower", "left", "right"};
+
+// The first draw of each program compiles its shaders (llvmpipe: ~50 ms).
+// Done before start() returns and the flight begins, it is not the pilot's
+// first frame (it was the 65 ms stick-to-frame maximum). Drawn, not shown.
+void warm_up_shaders(FrameRenderer& renderer, SdlWindowContext& ctx) {
+  const GlApi& gl = ctx.gl();
+  VehicleSnapshot v;  // level at 1000 ft: sky, ground, objects and HUD all drawn
+  v.alt_ft = 1000;
+  v.u_fps = v.vt_fps = v.vnorth_fps = 150;
+  FrameTiming timing;
+  renderer.render(v, timing);
+#ifdef PHEAGLE_HAVE_IMGUI
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplSDL2_NewFrame();
+  ImGui::NewFrame();
+  ImGui::Begin("PhEagle");
+  ImGui::TextUnformatted("warming up");
+  ImGui::End();
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+#endif
+  gl.Finish();  // the compile happens at the draw; wait for it
+  // The first swap sets up the X image path (tens of ms more): present a
+  // black frame, which is how a window looks as it opens anyway.
+  gl.ClearColor(0, 0, 0, 1);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  ctx.present();
 }
+}  // namespace
 
 struct FlyWindow::Impl {
   Scenery scenery;
@@ -133,13 +167,16 @@ std::string FlyWindow::last_screenshot() const {
 
 FrameLatency FlyWindow::latency() const {
   std::lock_guard<std::mutex> lock(mu_);
-  return latency_;
+  return latency_.summary();
 }
 
 void FlyWindow::thread_main(std::shared_ptr<std::promise<void>> ready) {
   std::unique_ptr<SdlWindowContext> ctx;
   std::unique_ptr<FrameRenderer> renderer;
   std::unique_ptr<JoystickSource> joystick;
+  pthread_setname_np(pthread_self(), "pheagle-display");  // for top -H, perf and the thread test
+  if (opt_.display_nice != 0 && !set_thread_nice(opt_.display_nice))
+    spdlog::warn("fly window: nice {} refused; a busy machine will slow the frames", opt_.display_nice);
   try {
     ctx = std::make_unique<SdlWindowContext>(opt_.width_px, opt_.height_px, opt_.title);
     ctx->set_vsync(opt_.vsync);
@@ -147,8 +184,6 @@ void FlyWindow::thread_main(std::shared_ptr<std::promise<void>> ready) {
     JoystickSourceOptions jo = opt_.joystick;  // no SDL joystick subsystem:
     jo.required = false;  // one warning, fly on keys and mouse
     joystick = std::make_unique<JoystickSource>(jo);
-    running_ = true;
-    ready->set_value();
   } catch (...) {
     ready->set_exception(std::current_exception());
     return;
@@ -170,15 +205,28 @@ void FlyWindow::thread_main(std::shared_ptr<std::promise<void>> ready) {
   ImGui_ImplSDL2_InitForOpenGL(ctx->window(), SDL_GL_GetCurrentContext());
   ImGui_ImplOpenGL3_Init("#version 330 core");
 #endif
+  bool warm = false;
+  try {
+    warm_up_shaders(*renderer, *ctx);
+    warm = true;
+  } catch (...) {
+    ready->set_exception(std::current_exception());
+  }
+  if (warm) {
+    running_ = true;
+    ready->set_value();
+  }
+  if (!warm) stop_ = true;  // start() rethrows; shut down below
   try {
     FlyFrame frame;
     FrameTiming timing;
     Clock::time_point last = Clock::now();
     HudLayoutKind hud = impl_->settings.hud;
     std::size_t view = 0;
-    double last_shown_sample_s = 0;
+    const std::int64_t opened_ns = monotonic_ns();
     std::optional<FramePacer> pacer;
     if (opt_.display_rate_hz > 0) pacer.emplace(FramePacerOptions{opt_.display_rate_hz});
+    SlotTickAlignment alignment;  // display slots start just before sim ticks
     while (!stop_) {
       if (pacer) pacer->wait_for_slot();
       {
@@ -190,6 +238,15 @@ void FlyWindow::thread_main(std::shared_ptr<std::promise<void>> ready) {
           mouse.set_throttle_origin(flight.throttle_trim);
           panel = std::make_unique<InstructorPanel>(flight, opt_.catalog, commands_, request);
         }
+      }
+      bool tick_expected = false;  // the stick is read just before a tick that comes in time
+      if (pacer && opt_.read_stick_before_tick) {
+        const FlightStats& st = frames_.read().stats;
+        if (const auto at = alignment.realign(st.tick_due_ns, st.tick_period_ns)) pacer->align_grid_to(*at);
+        const InputPoll plan = plan_input_poll(monotonic_ns(), pacer->latest_render_start_ns(), st.tick_due_ns,
+                                               st.tick_period_ns);
+        if (plan.poll_at_ns > monotonic_ns()) sleep_until_ns(plan.poll_at_ns);
+        tick_expected = plan.tick_expected;
       }
       bool screenshot = shot_requested_.exchange(false);
       SDL_Event e;
@@ -226,6 +283,10 @@ void FlyWindow::thread_main(std::shared_ptr<std::promise<void>> ready) {
       mouse.advance(dt);  // joystick, else mouse yoke, else keys (io/desktop_inceptors.h)
       const InceptorSample pilot = merge_desktop_inceptors(joystick.get(), keyboard, mouse);
       pilot_.publish(pilot);
+      if (pilot.connected) {
+        std::lock_guard<std::mutex> lock(mu_);
+        latency_.read(static_cast<double>(pilot.sampled_ns) * 1e-9);
+      }
       keys_.publish(keyboard.sample());
       const std::uint32_t actions = joystick->take_actions() | keyboard.take_actions();
       if (actions & kActionPause) commands_.push(Command::simple(CommandKind::kTogglePause));
@@ -239,14 +300,16 @@ void FlyWindow::thread_main(std::shared_ptr<std::promise<void>> ready) {
       }
 
       frame = frames_.read();  // the newest tick (the last one again when none came)
-      // Latency: wait (at most ~one step) for the tick that flies the sample
-      // just published, so this frame shows it: stick-to-frame is then one
-      // step plus one frame, not two frames. Not while paused or unplugged
-      // (no such tick would come).
+      // Latency: wait for the tick that flies the sample just published, so
+      // this frame shows it. Paced, the sample was read just before that tick
+      // (well under a millisecond to wait), or no tick can come in time and
+      // the frame draws at once. Unpaced, wait up to wait_for_tick_ms. Not
+      // while paused or unplugged (no such tick would come).
       const InceptorSample& flown = pilot;
       const double want_s = static_cast<double>(flown.sampled_ns) * 1e-9;
-      if (opt_.wait_for_tick_ms > 0 && flown.connected && !frame.stats.paused && !frame.stats.frozen &&
-          frame.stats.stick_samples > 0) {
+      const bool tick_can_come = !pacer || !opt_.read_stick_before_tick || tick_expected;
+      if (opt_.wait_for_tick_ms > 0 && tick_can_come && flown.connected && !frame.stats.paused &&
+          !frame.stats.frozen && frame.stats.stick_samples > 0) {
         // ...but not so long that the frame misses its display slot.
         std::int64_t until_ns = monotonic_ns() + static_cast<std::int64_t>(opt_.wait_for_tick_ms * 1e6);
         if (pacer) until_ns = std::min(until_ns, pacer->latest_render_start_ns());
@@ -303,15 +366,14 @@ void FlyWindow::thread_main(std::shared_ptr<std::promise<void>> ready) {
         pacer->frame_presented(render_start_ns);
         frames_missed_.store(pacer->missed());
       }
-      if (frame.stats.stick_sample_time_s > last_shown_sample_s) {
-        // The first frame drawn from outputs that carry this stick sample.
-        last_shown_sample_s = frame.stats.stick_sample_time_s;
-        const double ms = (static_cast<double>(monotonic_ns()) * 1e-9 - last_shown_sample_s) * 1e3;
+      {
+        const std::int64_t presented_ns = monotonic_ns();
         std::lock_guard<std::mutex> lock(mu_);
-        ++latency_.samples;
-        latency_.last_ms = ms;
-        latency_.mean_ms += (ms - latency_.mean_ms) / static_cast<double>(latency_.samples);
-        latency_.max_ms = std::max(latency_.max_ms, ms);
+        if (frame.stats.paused || frame.stats.frozen) latency_.drop_unshown();  // no tick flies them
+        else
+          latency_.presented(frame.stats.stick_sample_time_s, frame.stats.started_at_s,
+                             static_cast<double>(presented_ns) * 1e-9,
+                             static_cast<double>(presented_ns - opened_ns) * 1e-9);
       }
       const Clock::time_point t1 = Clock::now();
       timing.frame_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();

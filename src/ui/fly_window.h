@@ -44,6 +44,7 @@
 #include "sim/command_queue.h"
 #include "sim/flight_catalog.h"
 #include "ui/fly_frame.h"
+#include "ui/stick_frame_latency.h"
 
 namespace pheagle {
 
@@ -93,13 +94,16 @@ struct FlyWindowOptions {
   // Before drawing, wait up to this long for the tick that flies the stick
   // sample just taken (0 = never wait): about one step plus margin.
   double wait_for_tick_ms = 15;
+  // Paced: read the stick just before the last tick that can fly it before
+  // the frame must start drawing (ui/input_poll_schedule.h), not at the
+  // slot's start.
+  bool read_stick_before_tick = true;
+  // The display thread's nice value (sim/thread_priority.h), raised before the
+  // GL context exists so llvmpipe's threads inherit it: a background job
+  // then takes CPU from the window less (0 = leave it; refused = a warning).
+  int display_nice = -10;
   FlightInfo flight;  // the first flight (set_flight replaces it)
   FlightCatalog catalog;  // the panel's choice of flights (empty: none offered)
-};
-
-struct FrameLatency {
-  long samples = 0;
-  double last_ms = 0, mean_ms = 0, max_ms = 0;
 };
 
 class FlyWindow {
@@ -156,7 +160,7 @@ class FlyWindow {
   int flight_generation_ = 0;
   std::optional<FlightRequest> request_;
   std::string notice_;
-  FrameLatency latency_;
+  StickFrameLatency latency_;  // written by the window thread under mu_
   std::exception_ptr error_;
   std::thread thread_;
 };

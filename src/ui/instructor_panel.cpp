@@ -152,10 +152,13 @@ void InstructorPanel::draw(const FlyFrame& f, const PanelStatus& st) {
     ImGui::Text("step %.0f us (mean %.0f, max %.0f)", s.step_us_last, s.step_us_mean, s.step_us_max);
     ImGui::Text("lateness p50 %.0f us p99 %.0f us max %.0f us", s.lateness_p50_us, s.lateness_p99_us, s.lateness_max_us);
     ImGui::Text("overruns %ld  resyncs %ld  drift %.3f ms", s.overruns, s.resyncs, s.drift_ms);
+    if (s.last_overrun_at_s >= 0)  // when, to set beside what else the machine was doing
+      ImGui::Text("last overrun at t = %.2f s; worst wake-up %.2f ms at t = %.2f s", s.last_overrun_at_s,
+                  s.lateness_max_us * 1e-3, s.lateness_max_at_s);
     ImGui::Text("stick->output %.1f ms (mean %.1f, max %.1f)", s.stick_to_output_ms_last, s.stick_to_output_ms_mean,
                 s.stick_to_output_ms_max);
-    ImGui::Text("stick->frame  %.1f ms (mean %.1f, max %.1f)", st.frame_latency.last_ms, st.frame_latency.mean_ms,
-                st.frame_latency.max_ms);
+    ImGui::Text("stick->frame  %.1f ms (mean %.1f, p99 %.1f, max %.1f)", st.frame_latency.last_ms,
+                st.frame_latency.mean_ms, st.frame_latency.p99_ms, st.frame_latency.max_ms);
     ImGui::Text("display %.0f fps, frame %.1f ms to render", st.fps, st.frame_ms);
     if (st.display_rate_hz > 0)
       ImGui::Text("paced at %.0f Hz, %llu frames late", st.display_rate_hz, static_cast<unsigned long long>(st.frames_missed));

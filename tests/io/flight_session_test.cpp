@@ -12,10 +12,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/inceptor_channel.h"
 #include "io/joystick_source.h"
 #include "support/virtual_stick.h"
 #include "fdm/trim_scenario.h"
 #include "sim/scenario.h"
+#include "sim/wall_clock.h"
 
 namespace pheagle {
 namespace {
@@ -126,6 +128,49 @@ TEST(FlightSession, RealTimePacingKeepsToTheWallClockAndTimeScale) {
   s = f.run(o, stop);
   EXPECT_DOUBLE_EQ(s.time_scale, 2.0);
   EXPECT_NEAR(s.wall_s, 0.2, 0.03);
+}
+
+TEST(FlightSession, StickTimingCountsOnlySamplesTakenOnceTheFlightRuns) {
+  // A sample taken while the flight was set up waits for the first tick; its
+  // delay is the set-up's, not the loop's, and is not counted (it was the
+  // 48 ms stick-to-frame maximum of every benchmark run).
+  Scenario sc = load_scenario(kRoot / "scenarios" / "fly_navion.toml");
+  Simulation sim(std::move(sc.diagram), sc.solver);
+  sim.initialize();
+  FlightSession f(sim);
+  InceptorChannel stick;
+  InceptorSample s;
+  s.connected = true;
+  s.sampled_ns = monotonic_ns() - 50'000'000;  // 50 ms before the run
+  stick.publish(s);
+  ASSERT_EQ(f.bind_inceptors(&stick, nullptr), 1);
+  std::atomic<int> stop{0};
+  FlightRunOptions o;
+  o.realtime = false;
+  o.duration_s = 0.05;
+  FlightStats st = f.run(o, stop);
+  EXPECT_EQ(st.stick_samples, 0);
+  EXPECT_DOUBLE_EQ(st.stick_sample_time_s, static_cast<double>(s.sampled_ns) * 1e-9);  // flown all the same
+  EXPECT_GE(st.started_at_s, st.stick_sample_time_s + 0.05);
+  // One taken during the run is counted, with the delay to the tick that flew it.
+  double published_s = 0;
+  std::thread pilot([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    s.sampled_ns = monotonic_ns();
+    ++s.sequence;
+    published_s = static_cast<double>(s.sampled_ns) * 1e-9;
+    stick.publish(s);
+  });
+  o.realtime = true;  // paced, so the run is still going 30 ms in
+  o.try_fifo = false;
+  o.duration_s = 0.1;
+  st = f.run(o, stop);
+  pilot.join();
+  const double after_s = monotonic_s();
+  EXPECT_EQ(st.stick_samples, 1);
+  EXPECT_DOUBLE_EQ(st.stick_sample_time_s, published_s);
+  EXPECT_GE(st.stick_to_output_ms_last, 0.0);
+  EXPECT_LE(st.stick_to_output_ms_last, (after_s - published_s) * 1e3);
 }
 
 TEST(FlightSession, RepositionMovesTheNavionAndKeepsItsAttitudeAndAngleOfAttack) {

@@ -141,6 +141,27 @@ TEST(FramePacer, RateChangeReanchorsAtTheNextSlot) {
   EXPECT_DOUBLE_EQ(p.period_s(), 0.02);
 }
 
+TEST(FramePacer, AlignmentMovesTheGridFromTheNextSlotAndNeverShortensOne) {
+  FakeClock c;
+  FramePacer p(FramePacerOptions{}, &c);
+  const std::int64_t a = c.t;
+  EXPECT_EQ(p.wait_for_slot(), a);
+  // Through a - 45 ms: its points are a - 45 ms + m * 16.667 ms; the first
+  // not before the old next slot (a + 16.667 ms) is m = 4, a + 21.667 ms.
+  p.align_grid_to(a - 45'000'000);
+  const std::int64_t b = a - 45'000'000 + std::llround(4e9 / 60.0);
+  EXPECT_EQ(b, a + 21'666'667);
+  EXPECT_EQ(p.wait_for_slot(), b);
+  EXPECT_EQ(c.t, b);  // slept to it: slot 0 ran 21.7 ms, not shorter than 16.7
+  EXPECT_EQ(p.slot_end_ns(), slot60(b, 1));
+  EXPECT_EQ(p.wait_for_slot(), slot60(b, 1));
+  EXPECT_EQ(p.wait_for_slot(), slot60(b, 2));
+  // A point already on the grid changes nothing.
+  p.align_grid_to(slot60(b, 2));
+  EXPECT_EQ(p.wait_for_slot(), slot60(b, 3));
+  EXPECT_EQ(p.skipped_slots(), 0u);
+}
+
 TEST(FramePacer, BadRatesAreInputErrors) {
   for (double r : {0.0, -60.0, 1001.0, std::nan("")}) {
     FramePacerOptions o;

@@ -114,5 +114,23 @@ TEST(LatenessHistogram, BeyondTheLastBinCountsAsTheLastBinAndEmptyIsZero) {
   EXPECT_DOUBLE_EQ(h.max_us(), 1e6);
 }
 
+TEST(LatenessHistogram, WiderBinsGiveTheNearestRankToTheBinAndClampAtTheirOwnEnd) {
+  // The fly window's stick-to-frame histogram: 100 us bins to 200 ms.
+  LatenessHistogram h(100, 2000);
+  std::vector<double> v;
+  for (int i = 0; i < 1000; ++i) {
+    const double x = 100.0 * ((i * 7919) % 400);  // bin edges 0 .. 39.9 ms, shuffled
+    v.push_back(x);
+    h.add(x + 37);  // inside the bin
+  }
+  std::sort(v.begin(), v.end());
+  for (double p : {0.5, 0.99}) {
+    const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
+    EXPECT_DOUBLE_EQ(h.percentile_us(p), v[rank]) << p;
+  }
+  h.add(5e6);  // a 5 s stall: the last bin, 200 ms
+  EXPECT_DOUBLE_EQ(h.percentile_us(1.0), 200000.0);
+}
+
 }  // namespace
 }  // namespace pheagle
