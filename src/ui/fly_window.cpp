@@ -176,7 +176,8 @@ void FlyWindow::thread_main(std::shared_ptr<std::promise<void>> ready) {
   std::unique_ptr<JoystickSource> joystick;
   pthread_setname_np(pthread_self(), "pheagle-display");  // for top -H, perf and the thread test
   if (opt_.display_nice != 0 && !set_thread_nice(opt_.display_nice))
-    spdlog::warn("fly window: nice {} refused; a busy machine will slow the frames", opt_.display_nice);
+    spdlog::warn("fly window: nice {} refused (needs CAP_SYS_NICE or a 'nice' limit in /etc/security/limits.conf); "
+                 "a busy machine will slow the frames", opt_.display_nice);
   try {
     ctx = std::make_unique<SdlWindowContext>(opt_.width_px, opt_.height_px, opt_.title);
     ctx->set_vsync(opt_.vsync);
