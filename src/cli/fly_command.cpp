@@ -91,8 +91,9 @@ int fly_in_window(const FlyArgs& a, const std::string& file) {
                "F1 instructor panel, Esc ends");
   const DirectorReport r = director.run({file, a.sets}, stop_flag());
   spdlog::info("{}", report(r.last));
-  spdlog::info("{} flight(s), {} frames drawn; stick->frame {:.1f} ms mean, {:.1f} ms max ({} samples); {} screenshot(s){}",
-               r.flights, r.frames, r.latency.mean_ms, r.latency.max_ms, r.latency.samples, r.screenshots,
+  spdlog::info("{} flight(s), {} frames drawn; stick->frame {:.1f} ms mean, {:.1f} ms p99, {:.1f} ms max ({} samples); "
+               "{} screenshot(s){}",
+               r.flights, r.frames, r.latency.mean_ms, r.latency.p99_ms, r.latency.max_ms, r.latency.samples, r.screenshots,
                r.screenshots ? " in " + r.screenshot_dir.string() : "");
   for (const auto& f : r.recordings) spdlog::info("recorded {}", f);
   return r.frozen ? 3 : 0;

@@ -75,13 +75,14 @@ std::int64_t FramePacer::wait_for_slot() {
     pending_rate_hz_ = 0;
   }
   if (pending_align_) {
-    const std::int64_t old_next = slot_start(slot_ + 1);
+    // The last frame is presented: the new grid's first point from now on
+    // starts the next slot (sooner or later than the old grid's; a frame
+    // waits at most one period more, once).
+    const std::int64_t now = clock_->now_ns();
     const double period_ns = 1e9 / rate_hz_;
-    // 1 ns of slack: slot starts are rounded to whole ns, so a point of the
-    // same grid may sit a nanosecond before the old slot start.
-    const double m = std::ceil(static_cast<double>(old_next - align_ns_ - 1) / period_ns);
+    const double m = std::ceil(static_cast<double>(now - align_ns_) / period_ns);
     anchor_ns_ = align_ns_ + static_cast<std::int64_t>(std::llround(m * period_ns));
-    if (anchor_ns_ < old_next) anchor_ns_ = old_next;  // rounding: never earlier than the old grid's slot
+    if (anchor_ns_ < now) anchor_ns_ = now;  // rounding
     slot_ = -1;
     pending_align_ = false;
   }

@@ -75,9 +75,9 @@ class FramePacer {
   void set_rate_hz(double rate_hz);
   double rate_hz() const { return rate_hz_; }
   // Moves the grid, from the next slot on, to pass through t_ns (slots at
-  // t_ns + m / rate): the next slot starts at the first such point not
-  // before it would have (one slot grows by less than a period, none
-  // shrinks). The fly window puts slot starts just before sim ticks.
+  // t_ns + m / rate): the next wait_for_slot() sleeps to the first such
+  // point from its call on (at most one period). The fly window puts slot
+  // starts just before sim ticks.
   void align_grid_to(std::int64_t t_ns);
   double period_s() const { return 1.0 / rate_hz_; }
 

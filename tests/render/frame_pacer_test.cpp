@@ -141,24 +141,34 @@ TEST(FramePacer, RateChangeReanchorsAtTheNextSlot) {
   EXPECT_DOUBLE_EQ(p.period_s(), 0.02);
 }
 
-TEST(FramePacer, AlignmentMovesTheGridFromTheNextSlotAndNeverShortensOne) {
+TEST(FramePacer, AlignmentMovesTheGridFromTheNextSlotOn) {
   FakeClock c;
   FramePacer p(FramePacerOptions{}, &c);
   const std::int64_t a = c.t;
   EXPECT_EQ(p.wait_for_slot(), a);
+  c.work_ms(2.0);
+  p.frame_presented(a);
   // Through a - 45 ms: its points are a - 45 ms + m * 16.667 ms; the first
-  // not before the old next slot (a + 16.667 ms) is m = 4, a + 21.667 ms.
+  // from now (a + 2 ms) on is m = 3, a + 5 ms: sooner than the old grid's
+  // next slot (a + 16.7 ms).
   p.align_grid_to(a - 45'000'000);
-  const std::int64_t b = a - 45'000'000 + std::llround(4e9 / 60.0);
-  EXPECT_EQ(b, a + 21'666'667);
+  const std::int64_t b = a - 45'000'000 + std::llround(3e9 / 60.0);
+  EXPECT_EQ(b, a + 5'000'000);
   EXPECT_EQ(p.wait_for_slot(), b);
-  EXPECT_EQ(c.t, b);  // slept to it: slot 0 ran 21.7 ms, not shorter than 16.7
+  EXPECT_EQ(c.t, b);  // slept to it
   EXPECT_EQ(p.slot_end_ns(), slot60(b, 1));
+  c.work_ms(8.0);
+  p.frame_presented(b);
   EXPECT_EQ(p.wait_for_slot(), slot60(b, 1));
   EXPECT_EQ(p.wait_for_slot(), slot60(b, 2));
-  // A point already on the grid changes nothing.
-  p.align_grid_to(slot60(b, 2));
-  EXPECT_EQ(p.wait_for_slot(), slot60(b, 3));
+  // Now is slot 2's start; through slot 3 + 3 ms, the first point from now
+  // is one period before that: 3 ms from now, not the old slot 3.
+  const std::int64_t t = slot60(b, 3) + 3'000'000;
+  p.align_grid_to(t);
+  const std::int64_t next = t - std::llround(1e9 / 60.0);
+  EXPECT_NEAR(static_cast<double>(next - slot60(b, 2)), 3e6, 1.0);
+  EXPECT_EQ(p.wait_for_slot(), next);
+  EXPECT_EQ(p.missed(), 0u);
   EXPECT_EQ(p.skipped_slots(), 0u);
 }
 
