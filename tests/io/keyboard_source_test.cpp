@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "io/joystick_source.h"
+#include "support/sdl_key_events.h"
 
 namespace pheagle {
 namespace {
@@ -15,13 +16,7 @@ class SdlEvents : public ::testing::Test {
  protected:
   void SetUp() override { ASSERT_EQ(SDL_InitSubSystem(SDL_INIT_EVENTS), 0) << SDL_GetError(); }
   void TearDown() override { SDL_QuitSubSystem(SDL_INIT_EVENTS); }
-  static void push_key(SDL_Keycode k, bool down) {
-    SDL_Event e{};
-    e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
-    e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
-    e.key.keysym.sym = k;
-    ASSERT_EQ(SDL_PushEvent(&e), 1) << SDL_GetError();
-  }
+  static void push_key(SDL_Keycode k, bool down) { ASSERT_TRUE(testing::push_key(k, down)) << SDL_GetError(); }
   // What the window thread does every frame.
   static int pump(KeyboardSource& kb) {
     int n = 0;

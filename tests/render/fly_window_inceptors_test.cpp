@@ -16,6 +16,7 @@
 #include "support/sdl_joystick_fault.h"  // the one include in render_tests
 #include "io/mouse_source.h"
 #include "ui/fly_window.h"
+#include "support/sdl_key_events.h"
 
 namespace pheagle {
 namespace {
@@ -23,13 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
 
-void push_key(SDL_Keycode k, bool down) {
-  SDL_Event e{};
-  e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
-  e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
-  e.key.keysym.sym = k;
-  SDL_PushEvent(&e);
-}
+using testing::push_key;
 
 void push_motion(int x, int y) {
   SDL_Event e{};

@@ -16,6 +16,7 @@
 #include "render/textures.h"
 #include "sim/scenario.h"
 #include "sim/snapshot_source.h"
+#include "support/sdl_key_events.h"
 
 namespace pheagle {
 namespace {
@@ -47,13 +48,7 @@ class Trace final : public StepObserver {
   const double* conn_;
 };
 
-void push_key(SDL_Keycode k, bool down) {
-  SDL_Event e{};
-  e.type = down ? SDL_KEYDOWN : SDL_KEYUP;
-  e.key.state = down ? SDL_PRESSED : SDL_RELEASED;
-  e.key.keysym.sym = k;
-  SDL_PushEvent(&e);
-}
+using testing::push_key;
 
 struct Flight {
   explicit Flight(bool panel, const char* stick_filter = "no such stick") {
