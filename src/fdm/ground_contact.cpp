@@ -48,7 +48,11 @@ GroundContactBlock::GroundContactBlock(std::string name, GroundContactParams par
   P.normal = declare_output("normal_lbf", n, "lbf", true, "normal force of each point");
   P.crashed = declare_output("crashed_flag", 1, "1", true,
                              "1 once a point went deeper than crash_depth_ft (latched until reset)");
+  P.roll_speed = declare_output("roll_fps", n, "ft/s", true, "ground speed of each point along its wheel");
+  P.hold = declare_output("brake_hold_lbf", n, "lbf", true,
+                          "fore-aft force each held brake can resist now (0 where no brake acts)");
   declare_discrete_state("crashed", "1");
+  for (int i = 0; i < n; ++i) declare_discrete_state("brake_deflection_" + std::to_string(i) + "_ft", "ft");
 
   declare_param("points_body_ft", p_.points_body_ft.data(), 3 * n, "ft", false,
                 "contact points x y z from the cg, body axes (x fwd, y right, z down)");
@@ -70,6 +74,8 @@ GroundContactBlock::GroundContactBlock(std::string name, GroundContactParams par
   declare_param("max_steer_deg", &p_.max_steer_deg, 1, "deg", true, "steering limit");
   declare_param("crash_depth_ft", &p_.crash_depth_ft, 1, "ft", true,
                 "a point deeper than this below the ground is a crash");
+  declare_param("brake_stiffness_lbf_per_ft", &p_.brake_stiffness_lbf_per_ft, 1, "lbf/ft", true,
+                "fore-aft stiffness of a held braked tire");
   on_param_changed(0);
 }
 
@@ -103,6 +109,8 @@ void GroundContactBlock::calc_direct_outputs(const StepContext& c) {
     const double depth = down_cg + r_ned[2] + p_.ground_alt_ft;
     out(P.compression)[i] = depth > 0 ? depth : 0.0;
     out(P.normal)[i] = 0;
+    out(P.roll_speed)[i] = 0;
+    out(P.hold)[i] = 0;
     if (depth > p_.crash_depth_ft) crashed = true;
     if (depth <= 0) continue;
     on_ground = true;
@@ -128,6 +136,13 @@ void GroundContactBlock::calc_direct_outputs(const StepContext& c) {
     const double v_side = -vp[0] * ey + vp[1] * ex;  // e_side = (-ey, ex): right of e_roll
     const double mu_roll = p_.rolling_mu[ui] + (p_.braked[ui] != 0 ? p_.brake_mu * brake : 0.0);
     double f_roll = -mu_roll * normal * sat(v_roll / p_.slip_speed_fps);
+    out(P.roll_speed)[i] = v_roll;
+    if (p_.braked[ui] != 0 && brake > 0) {  // a held brake: the tire deflects instead of creeping
+      const double hold = mu_roll * normal;
+      out(P.hold)[i] = hold;
+      const double d = c.xd != nullptr ? c.xd[1 + ui] : 0.0;
+      f_roll = std::clamp(-p_.brake_stiffness_lbf_per_ft * d - hold / p_.slip_speed_fps * v_roll, -hold, hold);
+    }
     const double side_ref = std::max(std::abs(v_roll) * tan_side_slip_, p_.slip_speed_fps);
     double f_side = -p_.side_mu[ui] * normal * sat(v_side / side_ref);
     const double limit = std::max(p_.side_mu[ui], mu_roll) * normal;
@@ -151,10 +166,20 @@ void GroundContactBlock::calc_direct_outputs(const StepContext& c) {
   out(P.crashed)[0] = (crashed || (c.xd != nullptr && c.xd[0] != 0)) ? 1.0 : 0.0;
 }
 
-void GroundContactBlock::calc_update(const StepContext&, double* xd_next) const {
+void GroundContactBlock::calc_update(const StepContext& c, double* xd_next) const {
   // Runs after the major evaluation at t_n, whose output already holds
-  // max(latch, crashed now).
+  // max(latch, crashed now) and each point's roll speed and brake hold.
   xd_next[0] = out(port_.crashed)[0];
+  const int n = p_.count();
+  for (int i = 0; i < n; ++i) {
+    const double hold = out(port_.hold)[i];
+    if (hold <= 0) {  // brake off or wheel in the air: the tire relaxes
+      xd_next[1 + i] = 0;
+      continue;
+    }
+    const double limit_ft = hold / p_.brake_stiffness_lbf_per_ft;
+    xd_next[1 + i] = std::clamp(c.xd[1 + i] + out(port_.roll_speed)[i] * dt_s_, -limit_ft, limit_ft);
+  }
 }
 
 namespace {
@@ -218,6 +243,9 @@ std::unique_ptr<Block> make_ground_contact(const std::string& name, const Config
     p.fail("max_steer_deg", "a steering limit from 0 to 90 deg (exclusive)", p.describe("max_steer_deg"));
   g.crash_depth_ft = finite(p, "crash_depth_ft", 1.0, "ft");
   if (!(g.crash_depth_ft > 0)) p.fail("crash_depth_ft", "a depth > 0 ft", p.describe("crash_depth_ft"));
+  g.brake_stiffness_lbf_per_ft = finite(p, "brake_stiffness_lbf_per_ft", 20000.0, "lbf/ft");
+  if (!(g.brake_stiffness_lbf_per_ft > 0))
+    p.fail("brake_stiffness_lbf_per_ft", "a stiffness > 0 lbf/ft", p.describe("brake_stiffness_lbf_per_ft"));
   return std::make_unique<GroundContactBlock>(name, std::move(g));
 }
 
@@ -231,6 +259,8 @@ BlockType ground_contact_block_type() {
       "per point i: delta = -alt + (C^T r_i)_down + ground_alt_ft (depth below the ground)\n"
       "N = max(0, k delta + c vdown_point) when delta > 0\n"
       "F_roll = -(rolling_mu + braked brake_mu brake) N sat(v_roll / slip_speed_fps)\n"
+      "held brake (braked, brake > 0), H = (rolling_mu + brake_mu brake) N:\n"
+      "  F_roll = clamp(-brake_stiffness d - H v_roll / slip_speed_fps, -H, H), d += v_roll dt, |d| <= H / brake_stiffness\n"
       "F_side = -side_mu N sat(v_side / max(|v_roll| tan(side_slip_angle), slip_speed_fps))\n"
       "sat(x) = clamp(x, -1, 1); |(F_roll, F_side)| <= max(side_mu, mu_roll) N\n"
       "steer = clamp(-steering_deg_per_rad rudder_rad, +-max_steer_deg) on steerable points\n"

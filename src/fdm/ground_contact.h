@@ -22,7 +22,12 @@
 //     normal_lbf (n, lbf)           per point: normal force
 //     crashed_flag (1, "1")         1 from the first step a point went deeper
 //                                   than crash_depth_ft (latched until reset)
-//   Discrete state (1): crashed (the latch; reset and snapshots restore it).
+//     roll_fps (n, ft/s)            per point: ground speed along the wheel
+//     brake_hold_lbf (n, lbf)       per point: what a held brake can resist
+//                                   now, (rolling_mu + brake_mu brake) N (0
+//                                   where no brake acts)
+//   Discrete states (1 + n): crashed (the latch), and per point the fore-aft
+//   deflection of a held braked tire, d_i (ft); reset and snapshots restore them.
 //   Per point i (n = rows of points_body_ft), with C = C_bn(quat):
 //     r_i = points_body_ft[i] (x fwd, y right, z down from the cg; a wheel's
 //           point is its tire bottom with the strut fully extended)
@@ -38,7 +43,14 @@
 //     F_roll = -(rolling_mu_i + braked_i brake_mu brake) N_i sat(v_roll / slip_speed_fps)
 //     F_side = -side_mu_i N_i sat(v_side / max(|v_roll| tan(side_slip_angle), slip_speed_fps))
 //       sat(x) = clamp(x, -1, 1): linear below the slip speed (no stick-slip
-//       chatter at rest), Coulomb above it; sideways a tire's slip angle law,
+//       chatter at rest), Coulomb above it. Where a brake acts (braked_i,
+//       brake > 0) the tire also holds: with H_i = brake_hold_lbf,
+//         F_roll = clamp(-k_b d_i - (H_i / slip_speed_fps) v_roll, -H_i, H_i)
+//         d_i(next step) = clamp(d_i + v_roll dt, -H_i / k_b, H_i / k_b)
+//       (k_b = brake_stiffness_lbf_per_ft; a bristle model): a push the
+//       brakes can resist deflects the tire by F / k_b and stops, instead of
+//       creeping at F slip_speed / (mu N); above H_i it slides as before.
+//       Sideways a tire's slip angle law,
 //       full force at side_slip_angle. |(F_roll, F_side)| is held to
 //       max(side_mu_i, mu_roll) N_i (friction circle).
 //     F = C (F_roll e_roll + F_side e_side - N_i down), applied at the ground
@@ -48,7 +60,8 @@
 //     braked (0/1, default 0), steerable (0/1, default 0),
 //     rolling_mu (0.02), side_mu (0.7); scalars: ground_alt_ft (0),
 //     brake_mu (0.4), slip_speed_fps (0.5), side_slip_angle (10 deg),
-//     steering_deg_per_rad (0), max_steer_deg (10), crash_depth_ft (1).
+//     steering_deg_per_rad (0), max_steer_deg (10), crash_depth_ft (1),
+//     brake_stiffness_lbf_per_ft (20000).
 //     All but the geometry are tunable.
 //   Choosing k and c (docs/scenarios.md): a point carrying the static load W_i
 //   compresses W_i / k_i; the heave frequency is sqrt(sum k / m), and
@@ -77,6 +90,7 @@ struct GroundContactParams {
   double steering_deg_per_rad = 0;
   double max_steer_deg = 10;
   double crash_depth_ft = 1;
+  double brake_stiffness_lbf_per_ft = 20000;  // a held braked tire, fore and aft
   int count() const { return static_cast<int>(points_body_ft.size() / 3); }
 };
 
@@ -90,13 +104,15 @@ class GroundContactBlock final : public Block {
   void calc_direct_outputs(const StepContext& c) override;
   void calc_update(const StepContext& c, double* xd_next) const override;
   void on_param_changed(int param_index) override;
+  void prepare(double base_dt_s) override { dt_s_ = base_dt_s; }
 
  private:
   GroundContactParams p_;
   double tan_side_slip_ = 0;
+  double dt_s_ = 0;
   struct Ports {
     int alt, quat, u, v, w, p, q, r, brake, rudder;
-    int force, moment, on_ground, wow, compression, normal, crashed;
+    int force, moment, on_ground, wow, compression, normal, crashed, roll_speed, hold;
   } port_{};
 };
 

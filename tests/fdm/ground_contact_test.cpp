@@ -40,7 +40,7 @@ const std::filesystem::path kSource = PHEAGLE_SOURCE_DIR;
 struct GearFile {
   Eigen::MatrixXd points;
   std::vector<double> k, c;
-  double rolling_mu, brake_mu, slip_speed;
+  double rolling_mu, brake_mu, slip_speed, brake_stiffness;
 };
 
 GearFile gear_file() {
@@ -52,6 +52,7 @@ GearFile gear_file() {
   g.rolling_mu = f.numbers("rolling_mu")[0];
   g.brake_mu = f.number("brake_mu");
   g.slip_speed = f.number("slip_speed_fps");
+  g.brake_stiffness = f.number("brake_stiffness_lbf_per_ft");
   return g;
 }
 
@@ -274,25 +275,52 @@ TEST(GroundContact, RestingWithBrakesOnDoesNotDriftInAMinute) {
   EXPECT_NEAR(f.at("aircraft.u_fps"), 0.0, 1e-5);
 }
 
-// Below the slip speed friction is linear in speed, so a steady push the
-// brakes could hold makes the airplane creep at F v_slip / sum(mu_i N_i),
-// with the loads shifted to the nose by the push's moment F h / L.
-TEST(GroundContact, ASteadyPushAgainstTheBrakesCreepsAtTheLinearRegionsRate) {
+// Held brakes: a steady push they can resist stops the airplane and it
+// stays (the linear-region law alone let it creep at F v_slip / sum(mu N),
+// with the loads shifted to the nose by the push's moment F h / L); a push
+// above their hold slides exactly as the plain Coulomb law does (the same
+// friction put on unbraked wheels, which never hold).
+TEST(GroundContact, HeldBrakesStopAPushTheyCanResistAndSlideUnderOneTheyCannot) {
   const GearFile g = gear_file();
-  const double F = 200;
-  GearRun s;
-  s.brake = 1;
-  s.push_lbf = F;
-  Flight f = fly(s);
-  f.run(20);
   const double W = weight_lbf();
   const double h = 4.2 - 0.25, L = g.points(0, 0) - g.points(1, 0);
-  const double n_nose = W * (-g.points(1, 0)) / L + F * h / L;
-  const double n_mains = W - n_nose;
-  const double sum_mu_n = g.rolling_mu * n_nose + (g.rolling_mu + g.brake_mu) * n_mains;
-  const double creep = F * g.slip_speed / sum_mu_n;
-  EXPECT_NEAR(f.at("aircraft.u_fps"), creep, 0.01 * creep);
-  EXPECT_LT(creep, 0.15);  // and slow: 0.11 ft/s (6 ft a minute) for a 200 lbf run-up
+  {
+    const double F = 200;  // a run-up the brakes hold (they can take ~800 lbf)
+    const double n_nose = W * (-g.points(1, 0)) / L + F * h / L;
+    const double sum_mu_n = g.rolling_mu * n_nose + (g.rolling_mu + g.brake_mu) * (W - n_nose);
+    EXPECT_GT(F * g.slip_speed / sum_mu_n, 0.1);  // what the old law gave: 0.11 ft/s
+    GearRun s;
+    s.brake = 1;
+    s.push_lbf = F;
+    Flight f = fly(s);
+    f.run(20);
+    const double north_20 = f.at("aircraft.north_ft");
+    EXPECT_LT(std::abs(f.at("aircraft.u_fps")), 1e-6);
+    EXPECT_LT(north_20, 0.1);  // the pitch-down under the push and the tires' 0.005 ft
+    f.run(60);
+    EXPECT_NEAR(f.at("aircraft.north_ft"), north_20, 1e-6);  // old law: 4.4 ft more
+  }
+  {
+    auto slide = [](bool held) {
+      GearRun s;
+      s.push_lbf = 1500;  // past the hold
+      if (held) {
+        s.brake = 1;
+      } else {
+        const GearFile gf = gear_file();
+        const std::string mains = std::to_string(gf.rolling_mu + gf.brake_mu);
+        s.gear_keys = "braked = [0, 0, 0, 0]\nrolling_mu = [0.02, " + mains + ", " + mains + ", 0.4]\n";
+      }
+      Flight f = fly(s);
+      f.run(2);
+      const double u2 = f.at("aircraft.u_fps");
+      f.run(3);
+      return f.at("aircraft.u_fps") - u2;
+    };
+    const double held = slide(true), coulomb = slide(false);
+    EXPECT_GT(coulomb, 5.0);  // it does slide: ft/s per second
+    EXPECT_NEAR(held, coulomb, 1e-3 * coulomb);
+  }
 }
 
 // Coasting with no thrust and no aero: every wheel has the same rolling mu,
