@@ -173,7 +173,9 @@ void GroundContactBlock::calc_update(const StepContext& c, double* xd_next) cons
   const int n = p_.count();
   for (int i = 0; i < n; ++i) {
     const double hold = out(port_.hold)[i];
-    if (hold <= 0) {  // brake off or wheel in the air: the tire relaxes
+    // Brake off or wheel in the air: the tire relaxes (also when a live
+    // change set the stiffness to nothing: no hold, as before it existed).
+    if (hold <= 0 || !(p_.brake_stiffness_lbf_per_ft > 0)) {
       xd_next[1 + i] = 0;
       continue;
     }
