@@ -30,6 +30,7 @@
 #include "sim/simulation.h"
 #include "sim/units.h"
 #include "support/allocation_counter.h"
+#include "control/control_test_util.h"  // load_error, EXPECT_LOAD_ERROR
 
 namespace pheagle {
 namespace {
@@ -495,56 +496,37 @@ TEST(GroundContact, SteppingTheTakeOffDiagramAllocatesNothing) {
 
 // ---- bad input ----------------------------------------------------------------------
 
-std::string load_error(const std::string& toml) {
-  try {
-    const Config c = Config::parse(toml, "test.toml");
-    all_blocks().find("ground_contact")->make("g", c, LoadContext{});
-    c.check_all_used();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 const std::string kPoints = "points_body_ft = [[6, 0, 4], [-1, -4, 4], [-1, 4, 4]]\n";
 const std::string kSprings = "spring_lbf_per_ft = [1600, 4600, 4600]\n";
 const std::string kDampers = "damping_lbf_per_fps = [230, 650, 650]\n";
 
-void expect_error(const std::string& toml, int line, const std::string& key, const std::string& expected,
-                  const std::string& found) {
-  const std::string msg = load_error(toml);
-  EXPECT_NE(msg.find("test.toml:" + std::to_string(line)), std::string::npos) << msg;
-  EXPECT_NE(msg.find(key), std::string::npos) << msg;
-  EXPECT_NE(msg.find(expected), std::string::npos) << msg;
-  EXPECT_NE(msg.find(found), std::string::npos) << msg;
-}
-
 TEST(GroundContact, BadInputNamesTheFileLineExpectationAndFinding) {
-  EXPECT_EQ(load_error(kPoints + kSprings + kDampers), "");
-  expect_error("points_body_ft = [[6, 0], [-1, 4]]\n" + kSprings + kDampers, 1, "points_body_ft",
+  EXPECT_EQ(test::load_error("ground_contact", kPoints + kSprings + kDampers), "");
+  EXPECT_LOAD_ERROR("ground_contact", "points_body_ft = [[6, 0], [-1, 4]]\n" + kSprings + kDampers, 1, "points_body_ft",
                "rows of [x, y, z]", "[ [ 6, 0 ], [ -1, 4 ] ]");
-  expect_error("points_body_ft = [[6, 0, nan]]\n" + kSprings + kDampers, 1, "points_body_ft", "finite", "nan");
-  expect_error(kPoints + kDampers, 1, "spring_lbf_per_ft", "3 numbers", "required");
-  expect_error(kPoints + "spring_lbf_per_ft = [1600, 4600]\n" + kDampers, 2, "spring_lbf_per_ft",
+  EXPECT_LOAD_ERROR("ground_contact", "points_body_ft = [[6, 0, nan]]\n" + kSprings + kDampers, 1, "points_body_ft", "finite", "nan");
+  EXPECT_LOAD_ERROR("ground_contact", kPoints + kDampers, 1, "spring_lbf_per_ft", "3 numbers", "required");
+  EXPECT_LOAD_ERROR("ground_contact", kPoints + "spring_lbf_per_ft = [1600, 4600]\n" + kDampers, 2, "spring_lbf_per_ft",
                "one per row of points_body_ft", "2 numbers");
-  expect_error(kPoints + "spring_lbf_per_ft = [1600, 0, 4600]\n" + kDampers, 2, "spring_lbf_per_ft",
+  EXPECT_LOAD_ERROR("ground_contact", kPoints + "spring_lbf_per_ft = [1600, 0, 4600]\n" + kDampers, 2, "spring_lbf_per_ft",
                "spring rates > 0", "[ 1600, 0, 4600 ]");
-  expect_error(kPoints + kSprings + "damping_lbf_per_fps = -1\n", 3, "damping_lbf_per_fps", "damping >= 0", "-1");
-  expect_error(kPoints + kSprings, 1, "damping_lbf_per_fps", "3 numbers", "required");
+  EXPECT_LOAD_ERROR("ground_contact", kPoints + kSprings + "damping_lbf_per_fps = -1\n", 3, "damping_lbf_per_fps", "damping >= 0", "-1");
+  EXPECT_LOAD_ERROR("ground_contact", kPoints + kSprings, 1, "damping_lbf_per_fps", "3 numbers", "required");
   const std::string ok = kPoints + kSprings + kDampers;
-  expect_error(ok + "braked = [0, 2, 1]\n", 4, "braked", "0 or 1", "[ 0, 2, 1 ]");
-  expect_error(ok + "steerable = 0.5\n", 4, "steerable", "0 or 1", "0.5");
-  expect_error(ok + "rolling_mu = -0.1\n", 4, "rolling_mu", "from 0 to 2", "-0.1");
-  expect_error(ok + "side_mu = [0.7, 3, 0.7]\n", 4, "side_mu", "from 0 to 2", ", 3, ");
-  expect_error(ok + "brake_mu = -1\n", 4, "brake_mu", "from 0 to 2", "-1");
-  expect_error(ok + "slip_speed_fps = 0\n", 4, "slip_speed_fps", "> 0", "0");
-  expect_error(ok + "side_slip_angle = \"0 deg\"\n", 4, "side_slip_angle", "up to 45 deg", "0 deg");
-  expect_error(ok + "side_slip_angle = \"50 deg\"\n", 4, "side_slip_angle", "up to 45 deg", "50 deg");
-  expect_error(ok + "max_steer_deg = 90\n", 4, "max_steer_deg", "0 to 90", "90");
-  expect_error(ok + "crash_depth_ft = 0\n", 4, "crash_depth_ft", "> 0", "0");
-  expect_error(ok + "ground_alt_ft = nan\n", 4, "ground_alt_ft", "finite", "nan");
-  expect_error(ok + "steering_deg_per_rad = inf\n", 4, "steering_deg_per_rad", "finite", "inf");
-  expect_error(ok + "spring_rate = 3\n", 4, "spring_rate", "", "");  // a typo is an unknown key
+  EXPECT_LOAD_ERROR("ground_contact", ok + "braked = [0, 2, 1]\n", 4, "braked", "0 or 1", "[ 0, 2, 1 ]");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "steerable = 0.5\n", 4, "steerable", "0 or 1", "0.5");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "rolling_mu = -0.1\n", 4, "rolling_mu", "from 0 to 2", "-0.1");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "side_mu = [0.7, 3, 0.7]\n", 4, "side_mu", "from 0 to 2", ", 3, ");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "brake_mu = -1\n", 4, "brake_mu", "from 0 to 2", "-1");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "slip_speed_fps = 0\n", 4, "slip_speed_fps", "> 0", "0");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "side_slip_angle = \"0 deg\"\n", 4, "side_slip_angle", "up to 45 deg", "0 deg");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "side_slip_angle = \"50 deg\"\n", 4, "side_slip_angle", "up to 45 deg", "50 deg");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "max_steer_deg = 90\n", 4, "max_steer_deg", "0 to 90", "90");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "crash_depth_ft = 0\n", 4, "crash_depth_ft", "> 0", "0");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "brake_stiffness_lbf_per_ft = -5\n", 4, "brake_stiffness_lbf_per_ft", "> 0", "-5");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "ground_alt_ft = nan\n", 4, "ground_alt_ft", "finite", "nan");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "steering_deg_per_rad = inf\n", 4, "steering_deg_per_rad", "finite", "inf");
+  EXPECT_LOAD_ERROR("ground_contact", ok + "spring_rate = 3\n", 4, "spring_rate", "", "");  // a typo is an unknown key
 }
 
 }  // namespace

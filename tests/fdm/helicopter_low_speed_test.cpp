@@ -21,6 +21,7 @@
 #include "helicopter_quasi_steady_model.h"
 #include "sim/scenario.h"
 #include "support/doublet_tracking.h"
+#include "support/mfcs_closed_loop.h"
 #include "sim/simulation.h"
 
 namespace pheagle {
@@ -208,64 +209,31 @@ TEST(HelicopterLowSpeed, OpenLoopDivergesAtThePhugoid) {
 
 // The MFCS as the scenario's comments design it, rebuilt from the design
 // rule and the file's matrices: axes pitch, roll, yaw, heave.
-struct Axis {
-  int control;
-  double L, Bd, tau, wn, zeta;
-  double kc = 0, km = 0, kr = 0, ka = 0, ki = 0;
-};
+using testing::MfcsAxis;
 
-std::array<Axis, 4> design(const Model& f) {
+std::array<MfcsAxis, 4> design(const Model& f) {
   const RowVectorXd hdot = f.C.row(8);
-  std::array<Axis, 4> ax = {{{1, f.A(2, 2), f.B(2, 1), 0.3, 5.0, 0.8},
-                             {2, f.A(5, 5), f.B(5, 2), 0.2, 10.0, 0.8},
-                             {3, f.A(6, 6), f.B(6, 3), 0.3, 2.5, 0.8},
-                             {0, f.A(1, 1), (hdot * f.B.col(0))(0), 1.0, 1.0, 0.8}}};
-  for (auto& x : ax) {
-    const double a = x.wn / 4;
-    x.kc = 1 / (x.tau * x.Bd);
-    x.km = -(1 / x.tau + x.L) / x.Bd;
-    x.kr = (2 * x.zeta * x.wn + a + x.L) / x.Bd;
-    x.ka = (x.wn * x.wn + 2 * x.zeta * x.wn * a) / x.Bd;
-    x.ki = x.wn * x.wn * a / x.Bd;
-  }
+  std::array<MfcsAxis, 4> ax = {{{1, f.A(2, 2), f.B(2, 1), 0.3, 5.0, 0.8},
+                                 {2, f.A(5, 5), f.B(5, 2), 0.2, 10.0, 0.8},
+                                 {3, f.A(6, 6), f.B(6, 3), 0.3, 2.5, 0.8},
+                                 {0, f.A(1, 1), (hdot * f.B.col(0))(0), 1.0, 1.0, 0.8}}};
+  for (auto& x : ax) x = testing::with_gains(x);
   return ax;
 }
 
-// Closed loop on [x(8), rate_m(4), att_m(4), heading, height, int e(4)],
-// driven by the four rate commands.
-constexpr int kN = 22;
-
-struct ClosedLoop {
-  MatrixXd a, b;
-};
+// The closed loop (support/mfcs_closed_loop.h) with this model's rates and
+// attitudes: q, theta; p, phi; psidot, heading; hdot, height.
+constexpr int kN = testing::kMfcsStates;
+using testing::ClosedLoop;
 
 ClosedLoop closed_loop(const Model& f) {
-  const auto ax = design(f);
   std::array<RowVectorXd, 4> rate, att;
   for (int i = 0; i < 4; ++i) rate[i] = att[i] = RowVectorXd::Zero(kN);
   rate[0](2) = 1, att[0](3) = 1;                          // q, theta
   rate[1](5) = 1, att[1](7) = 1;                          // p, phi
   rate[2].head(8) = f.C.row(9), att[2](16) = 1;           // psidot, heading
   rate[3].head(8) = f.C.row(8), att[3](17) = 1;           // hdot, height
-  ClosedLoop cl{MatrixXd::Zero(kN, kN), MatrixXd::Zero(kN, 4)};
-  cl.a.topLeftCorner(8, 8) = f.A;
-  cl.a.row(16) = rate[2];
-  cl.a.row(17) = rate[3];
-  for (int i = 0; i < 4; ++i) {
-    const Axis& x = ax[static_cast<size_t>(i)];
-    cl.a(8 + i, 8 + i) = -1 / x.tau;
-    cl.b(8 + i, i) = 1 / x.tau;
-    cl.a(12 + i, 8 + i) = 1;
-    cl.a.row(18 + i) = -att[i];
-    cl.a(18 + i, 12 + i) += 1;
-    RowVectorXd k = -x.kr * rate[i] - x.ka * att[i];
-    k(8 + i) += x.km + x.kr;
-    k(12 + i) += x.ka;
-    k(18 + i) += x.ki;
-    cl.a.topRows(8) += f.B.col(x.control) * k;
-    cl.b.topRows(8).col(i) += f.B.col(x.control) * x.kc;
-  }
-  return cl;
+  return testing::mfcs_closed_loop(f.A, f.B, design(f), rate, att);
 }
 
 // The command model's response to that doublet: support/doublet_tracking.h.
@@ -274,13 +242,7 @@ const double kAmp = 5 * M_PI / 180;  // the scenario's 5 deg/s
 TEST(HelicopterLowSpeed, ClosedLoopIsStableAndIsTheDiagram) {
   const Model f = file_model();
   const ClosedLoop cl = closed_loop(f);
-  std::vector<int> keep;  // the feedback loop proper (not the command models)
-  for (int i = 0; i < kN; ++i)
-    if (i < 8 || i >= 16) keep.push_back(i);
-  MatrixXd fb(keep.size(), keep.size());
-  for (size_t r = 0; r < keep.size(); ++r)
-    for (size_t c = 0; c < keep.size(); ++c)
-      fb(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = cl.a(keep[r], keep[c]);
+  const MatrixXd fb = testing::feedback_loop_part(cl.a);  // not the command models
   double open = -1e300, closed = -1e300;
   for (const auto& e : eig(f.A)) open = std::max(open, e.real());
   for (const auto& e : eig(fb)) closed = std::max(closed, e.real());
@@ -292,12 +254,8 @@ TEST(HelicopterLowSpeed, ClosedLoopIsStableAndIsTheDiagram) {
   // run matches the matrix's (RK4, same dt).
   const Trace h = fly("helicopter_prouty_mfcs.toml");
   const std::vector<VectorXd> xs = testing::closed_loop_doublets_rk4(cl.a, cl.b, 0.005, h.t.size(), kAmp);
-  double worst = 0, peak = 0;
-  for (size_t k = 0; k < h.t.size(); ++k) {
-    worst = std::max({worst, std::abs(h.theta[k] - xs[k](3)), std::abs(h.phi[k] - xs[k](7))});
-    peak = std::max(peak, std::abs(xs[k](3)));
-  }
-  EXPECT_LT(worst, 1e-3 * peak);
+  const testing::RunVsMatrix m = testing::compare_with_matrix(h.theta, h.phi, xs, 3, 7);
+  EXPECT_LT(m.worst, 1e-3 * m.peak);
 }
 
 // Pitch alone, then roll alone: the helicopter follows the command model
@@ -307,13 +265,7 @@ TEST(HelicopterLowSpeed, ClosedLoopIsStableAndIsTheDiagram) {
 TEST(HelicopterLowSpeed, FollowsThePitchCommandModel) {
   const Trace h = fly("helicopter_prouty_mfcs.toml", {{"inputs.roll_cmd.amplitude", "0"}});
   const testing::DoubletTracking d = testing::track_doublet(h.t, h.q, h.theta, h.phi, 1, kAmp, 0.3);
-  const double e_q = d.rate_error, e_th = d.att_error, pk_q = d.rate_peak, pk_th = d.att_peak, cross = d.cross;
-  std::printf("35 kt pitch doublet: rate error %.2f %%, attitude error %.2f %%, roll %.2f %% of the pitch peak\n",
-              100 * e_q / pk_q, 100 * e_th / pk_th, 100 * cross / pk_th);
-  EXPECT_GT(pk_th, 0.06);  // the model pitches up about 4 deg
-  EXPECT_LT(e_q, 0.03 * pk_q);
-  EXPECT_LT(e_th, 0.03 * pk_th);
-  EXPECT_LT(cross, 0.05 * pk_th);
+  testing::expect_follows_model(d, "35 kt pitch doublet", 0.06);  // the model pitches up about 4 deg
   // In the world: the kinematics block's pitch is trim + the model's; the
   // distance flown north is the integral of trim speed + u (the pitch-up
   // costs speed, which nothing controls), within 0.5 %; and the heave loop
@@ -321,7 +273,7 @@ TEST(HelicopterLowSpeed, FollowsThePitchCommandModel) {
   const double theta0 = 0.03571544;
   double north = 0;
   for (size_t k = 0; k < h.t.size(); ++k) {
-    EXPECT_NEAR(h.kin_theta[k], theta0 + h.theta[k], 0.02 * pk_th);
+    EXPECT_NEAR(h.kin_theta[k], theta0 + h.theta[k], 0.02 * d.att_peak);
     north += (kSpeedFps + h.u[k]) * 0.005;
   }
   EXPECT_NEAR(h.north.back(), north, 0.005 * north);
@@ -332,13 +284,7 @@ TEST(HelicopterLowSpeed, FollowsThePitchCommandModel) {
 TEST(HelicopterLowSpeed, FollowsTheRollCommandModel) {
   const Trace h = fly("helicopter_prouty_mfcs.toml", {{"inputs.pitch_cmd.amplitude", "0"}});
   const testing::DoubletTracking d = testing::track_doublet(h.t, h.p, h.phi, h.theta, 8, kAmp, 0.2);
-  const double e_p = d.rate_error, e_ph = d.att_error, pk_p = d.rate_peak, pk_ph = d.att_peak, cross = d.cross;
-  std::printf("35 kt roll doublet: rate error %.2f %%, attitude error %.2f %%, pitch %.2f %% of the roll peak\n",
-              100 * e_p / pk_p, 100 * e_ph / pk_ph, 100 * cross / pk_ph);
-  EXPECT_GT(pk_ph, 0.07);
-  EXPECT_LT(e_p, 0.03 * pk_p);
-  EXPECT_LT(e_ph, 0.03 * pk_ph);
-  EXPECT_LT(cross, 0.05 * pk_ph);
+  testing::expect_follows_model(d, "35 kt roll doublet", 0.07);
 }
 
 // Without the pitch feedback (feedforward alone) the same doublet does not

@@ -25,6 +25,7 @@
 #include "sim/input_error.h"
 #include "sim/simulation.h"
 #include "sim/units.h"
+#include "control/control_test_util.h"  // load_error
 
 namespace pheagle {
 namespace {
@@ -114,16 +115,7 @@ TEST(Propeller, BlockOutputsThrustAlongBodyXAndThePower) {
   EXPECT_NEAR(sim.signal("prop.power_hp").data[0], 0.75 * 205, 1e-9);
 }
 
-std::string prop_error(const std::string& toml) {
-  try {
-    const Config c = Config::parse(toml, "test.toml");
-    all_blocks().find("propeller")->make("p", c, LoadContext{});
-    c.check_all_used();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string prop_error(const std::string& toml) { return test::load_error("propeller", toml); }
 
 void expect_prop_error(const std::string& toml, const std::string& key, const std::string& expected,
                        const std::string& found) {

@@ -69,6 +69,15 @@ MouseOptions instant() {  // no lag: the output is the mapped target
 
 constexpr int kW = 800, kH = 600;
 
+// Straight pointer-to-stick (no dead zone, no expo) with a lag of tau_s.
+MouseOptions linear_lagged(double tau_s) {
+  MouseOptions o;
+  o.smoothing_tau_s = tau_s;
+  o.dead_zone = 0;
+  o.expo = 0;
+  return o;
+}
+
 TEST(MouseYoke, CentreIsZeroAndOffsetsMapThroughDeadZoneAndExpo) {
   MouseOptions o = instant();
   o.full_deflection_fraction = 0.8;  // full at 320 px right of centre, 240 px above
@@ -125,11 +134,7 @@ TEST(MouseYoke, ResizedWindowMovesTheCentre) {
 }
 
 TEST(MouseYoke, LagStepResponseIsFirstOrderAtAnyFrameRate) {
-  MouseOptions o;
-  o.smoothing_tau_s = 0.1;
-  o.dead_zone = 0;
-  o.expo = 0;
-  MouseSource m(o);
+  MouseSource m(linear_lagged(0.1));
   m.set_window_size(kW, kH);
   m.toggle();
   m.advance(0.01);
@@ -229,11 +234,7 @@ TEST(MouseYoke, RightDragIsPedalAndTheAileronHoldsWhereTheDragBegan) {
 }
 
 TEST(MouseYoke, TogglesOnMiddleButtonAndKeyEngagesAtCentreAndReturnsWhenOff) {
-  MouseOptions o;
-  o.smoothing_tau_s = 0.05;
-  o.dead_zone = 0;
-  o.expo = 0;
-  MouseSource m(o);
+  MouseSource m(linear_lagged(0.05));
   m.set_window_size(kW, kH);
   m.handle_event(motion(720, 60));  // far up and right, yoke off
   m.advance(0.01);

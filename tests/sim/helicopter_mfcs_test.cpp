@@ -17,6 +17,7 @@
 
 #include "sim/scenario.h"
 #include "support/doublet_tracking.h"
+#include "support/mfcs_closed_loop.h"
 #include "sim/simulation.h"
 
 namespace pheagle {
@@ -63,66 +64,31 @@ MatrixXd lynx_b() {
 
 // The MFCS as the scenario's comments design it, rebuilt here from the
 // design rule: axes pitch, roll, yaw, heave.
-struct Axis {
-  int control;               // column of B
-  double L, Bd;              // on-axis damping and control derivative
-  double tau, wn, zeta;      // command model and error dynamics
-  double kc, km, kr, ka, ki;  // the gains the rule gives
-};
+using testing::MfcsAxis;
 
-std::array<Axis, 4> design() {
+std::array<MfcsAxis, 4> design() {
   const MatrixXd a = lynx_a(), b = lynx_b();
-  std::array<Axis, 4> ax = {{{1, a(3, 3), b(3, 1), 0.3, 5.0, 0.8, 0, 0, 0, 0, 0},
-                             {2, a(2, 2), b(2, 2), 0.2, 8.0, 0.8, 0, 0, 0, 0, 0},
-                             {3, a(4, 4), b(4, 3), 0.3, 2.5, 0.8, 0, 0, 0, 0, 0},
-                             {0, a(7, 7), -b(7, 0), 1.0, 1.0, 0.8, 0, 0, 0, 0, 0}}};
-  for (auto& x : ax) {
-    const double s = x.wn / 4;
-    x.kc = 1 / (x.tau * x.Bd);
-    x.km = -(1 / x.tau + x.L) / x.Bd;
-    x.kr = (2 * x.zeta * x.wn + s + x.L) / x.Bd;
-    x.ka = (x.wn * x.wn + 2 * x.zeta * x.wn * s) / x.Bd;
-    x.ki = x.wn * x.wn * s / x.Bd;
-  }
+  std::array<MfcsAxis, 4> ax = {{{1, a(3, 3), b(3, 1), 0.3, 5.0, 0.8},
+                                 {2, a(2, 2), b(2, 2), 0.2, 8.0, 0.8},
+                                 {3, a(4, 4), b(4, 3), 0.3, 2.5, 0.8},
+                                 {0, a(7, 7), -b(7, 0), 1.0, 1.0, 0.8}}};
+  for (auto& x : ax) x = testing::with_gains(x);
   return ax;
 }
 
-// Closed loop on [x(8), rate_m(4), att_m(4), heading, height, int e(4)],
-// driven by the four rate commands.
-struct ClosedLoop {
-  MatrixXd a, b;
-};
-
-constexpr int kN = 22;
+// The closed loop (support/mfcs_closed_loop.h) with the Lynx's rates and
+// attitudes.
+constexpr int kN = testing::kMfcsStates;
+using testing::ClosedLoop;
 
 ClosedLoop closed_loop() {
-  const MatrixXd A = lynx_a(), B = lynx_b();
-  const auto ax = design();
   std::array<RowVectorXd, 4> rate, att;
   for (int i = 0; i < 4; ++i) rate[i] = att[i] = RowVectorXd::Zero(kN);
   rate[0](3) = 1, att[0](0) = 1;  // q, theta
   rate[1](2) = 1, att[1](1) = 1;  // p, phi
   rate[2](3) = -0.05348, rate[2](4) = 1, att[2](16) = 1;                   // psidot (C row 4), heading
   rate[3](5) = 0.0595, rate[3](6) = 0.05329, rate[3](7) = -0.9968, att[3](17) = 1;  // hdot (C row 1), height
-  ClosedLoop cl{MatrixXd::Zero(kN, kN), MatrixXd::Zero(kN, 4)};
-  cl.a.topLeftCorner(8, 8) = A;
-  cl.a.row(16) = rate[2];
-  cl.a.row(17) = rate[3];
-  for (int i = 0; i < 4; ++i) {
-    const Axis& x = ax[static_cast<size_t>(i)];
-    cl.a(8 + i, 8 + i) = -1 / x.tau;
-    cl.b(8 + i, i) = 1 / x.tau;
-    cl.a(12 + i, 8 + i) = 1;
-    cl.a.row(18 + i) = -att[i];
-    cl.a(18 + i, 12 + i) += 1;
-    RowVectorXd k = -x.kr * rate[i] - x.ka * att[i];
-    k(8 + i) += x.km + x.kr;
-    k(12 + i) += x.ka;
-    k(18 + i) += x.ki;
-    cl.a.topRows(8) += B.col(x.control) * k;
-    cl.b.topRows(8).col(i) += B.col(x.control) * x.kc;
-  }
-  return cl;
+  return testing::mfcs_closed_loop(lynx_a(), lynx_b(), design(), rate, att);
 }
 
 double max_real(const MatrixXd& m) {
@@ -191,12 +157,7 @@ TEST(HelicopterMfcs, ClosedLoopIsStable) {
   // The feedback loop proper: plant, heading, height and the error
   // integrators, with the command model as its input. (The full matrix
   // adds the command model's own eigenvalues, -1/tau and 0.)
-  std::vector<int> keep;
-  for (int i = 0; i < kN; ++i)
-    if (i < 8 || i >= 16) keep.push_back(i);
-  MatrixXd fb(keep.size(), keep.size());
-  for (size_t r = 0; r < keep.size(); ++r)
-    for (size_t c = 0; c < keep.size(); ++c) fb(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = cl.a(keep[r], keep[c]);
+  const MatrixXd fb = testing::feedback_loop_part(cl.a);
   const double open = max_real(lynx_a()), closed = max_real(fb);
   std::printf("Lynx hover: largest real part open loop %.4f /s, closed loop %.5f /s\n", open, closed);
   EXPECT_GT(open, 0.2);
@@ -205,12 +166,8 @@ TEST(HelicopterMfcs, ClosedLoopIsStable) {
   // The diagram is that system: its run matches the matrix's (RK4, same dt).
   const Trace h = fly("helicopter_lynx_mfcs.toml");
   const std::vector<VectorXd> xs = testing::closed_loop_doublets_rk4(cl.a, cl.b, 0.005, h.t.size(), kAmp);
-  double worst = 0, peak = 0;
-  for (size_t k = 0; k < h.t.size(); ++k) {
-    worst = std::max({worst, std::abs(h.theta[k] - xs[k](0)), std::abs(h.phi[k] - xs[k](1))});
-    peak = std::max(peak, std::abs(xs[k](0)));
-  }
-  EXPECT_LT(worst, 1e-3 * peak);
+  const testing::RunVsMatrix m = testing::compare_with_matrix(h.theta, h.phi, xs, 0, 1);
+  EXPECT_LT(m.worst, 1e-3 * m.peak);
   // Bounded, and back at hover after both doublets.
   EXPECT_LT(std::abs(h.theta.back()), 2e-4);
   EXPECT_LT(std::abs(h.phi.back()), 2e-4);
@@ -222,25 +179,13 @@ TEST(HelicopterMfcs, ClosedLoopIsStable) {
 TEST(HelicopterMfcs, FollowsThePitchCommandModel) {
   const Trace h = fly("helicopter_lynx_mfcs.toml", {{"inputs.roll_cmd.amplitude", "0"}});
   const testing::DoubletTracking d = testing::track_doublet(h.t, h.q, h.theta, h.phi, 1, kAmp, 0.3);
-  const double e_q = d.rate_error, e_th = d.att_error, pk_q = d.rate_peak, pk_th = d.att_peak, cross = d.cross;
-  std::printf("pitch doublet: rate error %.2f %%, attitude error %.2f %%, roll %.2f %% of the pitch peak\n",
-              100 * e_q / pk_q, 100 * e_th / pk_th, 100 * cross / pk_th);
-  EXPECT_GT(pk_th, 0.06);  // the model pitches up about 4 deg
-  EXPECT_LT(e_q, 0.03 * pk_q);
-  EXPECT_LT(e_th, 0.03 * pk_th);
-  EXPECT_LT(cross, 0.05 * pk_th);
+  testing::expect_follows_model(d, "hover pitch doublet", 0.06);  // the model pitches up about 4 deg
 }
 
 TEST(HelicopterMfcs, FollowsTheRollCommandModel) {
   const Trace h = fly("helicopter_lynx_mfcs.toml", {{"inputs.pitch_cmd.amplitude", "0"}});
   const testing::DoubletTracking d = testing::track_doublet(h.t, h.p, h.phi, h.theta, 8, kAmp, 0.2);
-  const double e_p = d.rate_error, e_ph = d.att_error, pk_p = d.rate_peak, pk_ph = d.att_peak, cross = d.cross;
-  std::printf("roll doublet: rate error %.2f %%, attitude error %.2f %%, pitch %.2f %% of the roll peak\n",
-              100 * e_p / pk_p, 100 * e_ph / pk_ph, 100 * cross / pk_ph);
-  EXPECT_GT(pk_ph, 0.07);
-  EXPECT_LT(e_p, 0.03 * pk_p);
-  EXPECT_LT(e_ph, 0.03 * pk_ph);
-  EXPECT_LT(cross, 0.05 * pk_ph);
+  testing::expect_follows_model(d, "hover roll doublet", 0.07);
 }
 
 // Without the pitch feedback (feedforward alone in pitch) the same doublet

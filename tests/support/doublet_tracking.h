@@ -4,8 +4,11 @@
 // for 1 s), in closed form, and how far a flown axis strays from it.
 //   rate_m(t) = amp [h(t - t0) - 2 h(t - t0 - 1) + h(t - t0 - 2)],  h(s) = 1 - exp(-s/tau)
 //   att_m(t)  = the same with h(s) = s - tau (1 - exp(-s/tau))      (its integral)
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -43,6 +46,24 @@ inline std::vector<Eigen::VectorXd> closed_loop_doublets_rk4(const Eigen::Matrix
   return out;
 }
 
+struct RunVsMatrix {
+  double worst = 0;  // largest |theta or phi flown - the matrix's|
+  double peak = 0;   // largest |theta| of the matrix's run
+};
+
+// A scenario's theta and phi against closed_loop_doublets_rk4's states
+// i_theta and i_phi, step for step.
+inline RunVsMatrix compare_with_matrix(const std::vector<double>& theta, const std::vector<double>& phi,
+                                       const std::vector<Eigen::VectorXd>& xs, Eigen::Index i_theta,
+                                       Eigen::Index i_phi) {
+  RunVsMatrix r;
+  for (std::size_t k = 0; k < theta.size(); ++k) {
+    r.worst = std::max({r.worst, std::abs(theta[k] - xs[k](i_theta)), std::abs(phi[k] - xs[k](i_phi))});
+    r.peak = std::max(r.peak, std::abs(xs[k](i_theta)));
+  }
+  return r;
+}
+
 inline double doublet_model_rate(double t, double t0, double amp, double tau) {
   auto h = [&](double s) { return s > 0 ? 1 - std::exp(-s / tau) : 0.0; };
   return amp * (h(t - t0) - 2 * h(t - t0 - 1) + h(t - t0 - 2));
@@ -72,6 +93,18 @@ inline DoubletTracking track_doublet(const std::vector<double>& t, const std::ve
     d.cross = std::max(d.cross, std::abs(other_att[k]));
   }
   return d;
+}
+
+// The MFCS tests' pass mark: rate and attitude within 3 % of the model's
+// peaks, the other axis within 5 % of the attitude peak, and an attitude
+// peak above min_att_peak_rad (the doublet did command a real motion).
+inline void expect_follows_model(const DoubletTracking& d, const char* what, double min_att_peak_rad) {
+  std::printf("%s: rate error %.2f %%, attitude error %.2f %%, other axis %.2f %% of the attitude peak\n", what,
+              100 * d.rate_error / d.rate_peak, 100 * d.att_error / d.att_peak, 100 * d.cross / d.att_peak);
+  EXPECT_GT(d.att_peak, min_att_peak_rad) << what;
+  EXPECT_LT(d.rate_error, 0.03 * d.rate_peak) << what;
+  EXPECT_LT(d.att_error, 0.03 * d.att_peak) << what;
+  EXPECT_LT(d.cross, 0.05 * d.att_peak) << what;
 }
 
 }  // namespace pheagle::testing
