@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "app/all_blocks.h"
 #include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
@@ -65,7 +66,7 @@ void BM_FiftyBlockDiagram(benchmark::State& state, SolverKind kind) {
   const int blocks = static_cast<int>(sim->diagram().blocks().size());
   for (auto _ : state) {
     sim->step();
-    benchmark::DoNotOptimize(sim->diagram().x().data());
+    benchmark::DoNotOptimize(sim->x().data());
   }
   state.SetItemsProcessed(state.iterations());
   state.counters["blocks"] = blocks;

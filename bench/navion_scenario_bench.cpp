@@ -11,7 +11,7 @@
 #include "fdm/atmosphere_us76.h"
 #include "fdm/sixdof_model.h"
 #include "io/csv_recorder.h"
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 
 namespace {
@@ -30,7 +30,7 @@ void BM_NavionScenarioStep(benchmark::State& state) {
   const auto start = sim.save();
   long n = 0;
   for (auto _ : state) {
-    if (!sim.step() || sim.step_index() > 1'000'000) sim.restore(start);  // stay in the flight envelope
+    if (!sim.step() || sim.step_index() > 1'000'000) sim.restore(*start);  // stay in the flight envelope
     ++n;
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsRate);
@@ -47,7 +47,7 @@ void BM_NavionScenarioStepWithCsvRow(benchmark::State& state) {
   const auto start = sim.save();
   long n = 0;
   for (auto _ : state) {
-    if (!sim.step() || sim.step_index() > 1'000'000) sim.restore(start);
+    if (!sim.step() || sim.step_index() > 1'000'000) sim.restore(*start);
     rec.on_step(sim);
     ++n;
   }

@@ -14,8 +14,8 @@
 #include <filesystem>
 #include <thread>
 
-#include "sim/flight_session.h"
-#include "sim/scenario.h"
+#include "app/flight_session.h"
+#include "app/scenario.h"
 #include "sim/snapshot_source.h"
 #include "sim/thread_priority.h"
 #include "ui/fly_window.h"
@@ -37,7 +37,7 @@ void run_flight(benchmark::State& state, bool window, bool busy_core) {
     Scenario sc = load_scenario(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / "fly_navion.toml");
     Simulation sim(std::move(sc.diagram), sc.solver);
     sim.initialize();
-    FlightSession session(sim);
+    FlightSession session(sim, sc.vehicle);
     std::unique_ptr<FlyWindow> win;
     SnapshotSource source(sim.diagram(), "aircraft");
     FlyFrame frame;

@@ -26,7 +26,7 @@
 #include <memory>
 #include <thread>
 
-#include "render/frame_renderer.h"
+#include "view/frame_renderer.h"
 #include "render/osmesa_context.h"
 #include "render/sdl_window_context.h"
 #include "render/view_presets.h"

@@ -26,12 +26,6 @@ function(pheagle_render_link target)
     PHEAGLE_AIRCRAFT_DIR="${PROJECT_SOURCE_DIR}/aircraft")
 endfunction()
 
-# Inceptors (src/io/joystick_source.cpp, src/io/keyboard_source.cpp) read SDL's
-# joystick and event APIs, which need no window: pheagle_core carries SDL2 so
-# the io tests can drive SDL virtual joysticks without the renderer.
-if(TARGET pheagle_core)
-  target_link_libraries(pheagle_core PUBLIC PkgConfig::PHEAGLE_SDL2)
-endif()
 
 # Dear ImGui for the instructor panel (src/ui): Debian ships the core as a
 # static libimgui.a; its SDL2 and OpenGL 3 backends only as example sources,

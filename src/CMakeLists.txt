@@ -1,40 +1,78 @@
-# pheagle_core: everything that has no GL or window dependency (blocks, solver,
-# executive, scenarios, flight models, I/O, analysis). One library keeps the
-# block registry explicit without link-order games.
-file(GLOB PHEAGLE_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/fdm/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/sources/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
-add_library(pheagle_core STATIC ${PHEAGLE_CORE_SOURCES})
-target_include_directories(pheagle_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pheagle_core PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog
-  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE pheagle_warnings)
+# One static library per layer, each seeing only the headers of the layers
+# it may use: a layer's include root holds a link to its own folder alone, so
+# an include across the layering (the framework including a flight model, a
+# HUD including the frame composer) fails to compile instead of creeping in.
+#
+#   sim       the framework: blocks, contexts, diagrams, solvers, executive
+#   fdm, control, sources, io    block families and their models (-> sim)
+#   analysis  modes, fits, plots (-> sim, fdm)
+#   app       scenarios, flights, the block registry (-> all of the above)
+#   render    GL contexts, scene, views (-> sim)
+#   hud       symbology (-> render)
+#   view      frames: scene + HUD composed, off-screen runs (-> render, hud)
+#   ui        the fly window and instructor panel (-> view, app)
+#   cli       the pheagle executable (-> everything)
+set(PHEAGLE_INCLUDE_ROOTS ${CMAKE_BINARY_DIR}/include_roots)
+
+function(pheagle_layer target dir)
+  # A layer's folder and its subfolders (fdm/weather).
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*/*.cpp)
+  add_library(${target} STATIC ${sources})
+  set(root ${PHEAGLE_INCLUDE_ROOTS}/${dir})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${dir} ${root}/${dir} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${root})
+  target_link_libraries(${target} PRIVATE pheagle_warnings)
+endfunction()
+
+pheagle_layer(pheagle_sim sim)
+target_link_libraries(pheagle_sim PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads)
+
+pkg_check_modules(PHEAGLE_SDL2_CORE REQUIRED IMPORTED_TARGET sdl2)
+pheagle_layer(pheagle_fdm fdm)
+target_link_libraries(pheagle_fdm PUBLIC pheagle_sim)
+pheagle_layer(pheagle_control control)
+target_link_libraries(pheagle_control PUBLIC pheagle_sim)
+pheagle_layer(pheagle_sources sources)
+target_link_libraries(pheagle_sources PUBLIC pheagle_sim)
+# Inceptors read SDL's joystick and event APIs, which need no window.
+pheagle_layer(pheagle_io io)
+target_link_libraries(pheagle_io PUBLIC pheagle_sim PkgConfig::PHEAGLE_SDL2_CORE)
+pheagle_layer(pheagle_analysis analysis)
+target_link_libraries(pheagle_analysis PUBLIC pheagle_sim pheagle_fdm)
 include(${PROJECT_SOURCE_DIR}/cmake/analysis_deps.cmake OPTIONAL)
 if(TARGET pheagle_analysis_deps)
-  target_link_libraries(pheagle_core PUBLIC pheagle_analysis_deps)
+  target_link_libraries(pheagle_analysis PUBLIC pheagle_analysis_deps)
 endif()
+pheagle_layer(pheagle_app app)
+target_link_libraries(pheagle_app PUBLIC pheagle_sim pheagle_fdm pheagle_control pheagle_sources
+  pheagle_io pheagle_analysis)
 
-# pheagle_render: GL context backends, scene, HUD, instructor UI.
-file(GLOB PHEAGLE_RENDER_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/hud/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
-if(PHEAGLE_RENDER_SOURCES)
-  include(${PROJECT_SOURCE_DIR}/cmake/render_deps.cmake OPTIONAL)
-  add_library(pheagle_render STATIC ${PHEAGLE_RENDER_SOURCES})
-  target_include_directories(pheagle_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(pheagle_render PUBLIC pheagle_core PRIVATE pheagle_warnings)
-  if(COMMAND pheagle_render_link)
-    pheagle_render_link(pheagle_render)
-  endif()
+# Everything without a GL or window dependency, for tests and benchmarks.
+add_library(pheagle_core INTERFACE)
+target_link_libraries(pheagle_core INTERFACE pheagle_app)
+
+# GL context backends, scene, HUD, frames, instructor UI.
+include(${PROJECT_SOURCE_DIR}/cmake/render_deps.cmake OPTIONAL)
+if(COMMAND pheagle_render_link)
+  pheagle_layer(pheagle_gfx render)
+  target_link_libraries(pheagle_gfx PUBLIC pheagle_sim)
+  pheagle_render_link(pheagle_gfx)
+  pheagle_layer(pheagle_hud hud)
+  target_link_libraries(pheagle_hud PUBLIC pheagle_gfx)
+  pheagle_layer(pheagle_view view)
+  target_link_libraries(pheagle_view PUBLIC pheagle_gfx pheagle_hud)
+  pheagle_layer(pheagle_ui ui)
+  target_link_libraries(pheagle_ui PUBLIC pheagle_view pheagle_app)
+  add_library(pheagle_render INTERFACE)
+  target_link_libraries(pheagle_render INTERFACE pheagle_ui)
 endif()
 
 file(GLOB PHEAGLE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(pheagle main.cpp ${PHEAGLE_CLI_SOURCES})
+target_include_directories(pheagle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pheagle PRIVATE pheagle_core CLI11::CLI11 pheagle_warnings)
 if(TARGET pheagle_render)
   target_link_libraries(pheagle PRIVATE pheagle_render)

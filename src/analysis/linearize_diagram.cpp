@@ -1,5 +1,6 @@
 #include "analysis/linearize_diagram.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fdm/rigid_body.h"
@@ -21,48 +22,60 @@ struct Coordinates {
   std::vector<std::string> names;
 };
 
+// "block." + the quaternion's prefix, for the declared quaternion whose q0 is
+// at x offset `x_q0` (its q0 state is named prefix + "q0").
+std::string euler_prefix(const Diagram& d, int x_q0) {
+  for (const auto& b : d.blocks()) {
+    const int xo = d.continuous_offset(*b);
+    for (const auto& q : b->quaternions()) {
+      if (xo + q.first_state != x_q0) continue;
+      std::string s = b->continuous_states()[size_t(q.first_state)].name;
+      if (s.size() >= 2 && s.compare(s.size() - 2, 2, "q0") == 0) s.resize(s.size() - 2);
+      return b->name() + "." + s;
+    }
+  }
+  PHEAGLE_ASSERT(false && "a quaternion offset no block declares");
+}
+
 Coordinates coordinates_of(const Diagram& d) {
   Coordinates c;
   const auto& names = d.continuous_state_names();
+  const auto& q0s = d.quaternion_offsets();
   const int n = d.num_continuous_states();
   c.state_of_x.assign(size_t(n), -1);
-  auto ends_with = [](const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
   for (int i = 0; i < n; ++i) {
-    const std::string& nm = names[size_t(i)];
-    if (ends_with(nm, ".q0") && i + 3 < n && ends_with(names[size_t(i + 3)], ".q3")) {
-      const std::string block = nm.substr(0, nm.size() - 3);
+    if (std::find(q0s.begin(), q0s.end(), i) != q0s.end()) {
+      const std::string prefix = euler_prefix(d, i);
       c.quats.push_back({i, static_cast<int>(c.names.size())});
-      for (const char* e : {".phi_rad", ".theta_rad", ".psi_rad"}) {
-        c.names.push_back(block + e);
+      for (const char* e : {"phi_rad", "theta_rad", "psi_rad"}) {
+        c.names.push_back(prefix + e);
         c.x_of_z.push_back(-1);
       }
       i += 3;
       continue;
     }
     c.state_of_x[size_t(i)] = static_cast<int>(c.names.size());
-    c.names.push_back(nm);
+    c.names.push_back(names[size_t(i)]);
     c.x_of_z.push_back(i);
   }
   return c;
 }
 
 struct Evaluator {
-  Diagram& d;
+  const Diagram& d;
+  Context& scratch;  // never the caller's context
   const Coordinates& c;
-  std::vector<std::string> params;  // per input: "offset" or "value"
-  const std::vector<DiagramInput>& inputs;
-  std::vector<SignalRef> outs;
+  std::vector<size_t> param_at;  // per input: its perturbation parameter in Context::params
+  std::vector<size_t> out_at;    // per output: its number in Context::signals
   std::vector<double> u0;
   double t;
   std::vector<double> x, xdot;
 
   void set_inputs(const Eigen::VectorXd& u) {
-    for (size_t k = 0; k < inputs.size(); ++k) {
-      const double v = u[Eigen::Index(k)];
-      d.set_param(inputs[k].block, params[k], std::span<const double>(&v, 1));
-    }
+    if (param_at.empty()) return;
+    for (size_t k = 0; k < param_at.size(); ++k) scratch.params[param_at[k]] = u[Eigen::Index(k)];
+    // As after a live change: a block refreshes what it derives from them.
+    d.refresh_derived(scratch);
   }
   // (zdot, y) at (z, u).
   void eval(const Eigen::VectorXd& z, const Eigen::VectorXd& u, Eigen::VectorXd& zdot, Eigen::VectorXd& y) {
@@ -74,7 +87,7 @@ struct Evaluator {
       for (int k = 0; k < 4; ++k) x[size_t(q.x_q0 + k)] = qq[k];
     }
     set_inputs(u);
-    d.evaluate(t, x.data(), xdot.data(), true);
+    d.evaluate(scratch, t, x.data(), xdot.data(), true);
     zdot.resize(Eigen::Index(c.names.size()));
     for (size_t i = 0; i < c.x_of_z.size(); ++i)
       if (c.x_of_z[i] >= 0) zdot[Eigen::Index(i)] = xdot[size_t(c.x_of_z[i])];
@@ -92,50 +105,55 @@ struct Evaluator {
       zdot[q.z_phi + 1] = qd.norm() > 0 ? wrap(ep.theta_rad - em.theta_rad) * k : 0.0;
       zdot[q.z_phi + 2] = qd.norm() > 0 ? wrap(ep.psi_rad - em.psi_rad) * k : 0.0;
     }
-    y.resize(Eigen::Index(outs.size()));
-    for (size_t i = 0; i < outs.size(); ++i) y[Eigen::Index(i)] = outs[i].data[0];
+    y.resize(Eigen::Index(out_at.size()));
+    for (size_t i = 0; i < out_at.size(); ++i) y[Eigen::Index(i)] = scratch.signals[out_at[i]];
   }
 };
 
 }  // namespace
 
-DiagramLinearization linearize_diagram(Diagram& d, const std::vector<DiagramInput>& inputs,
+DiagramLinearization linearize_diagram(const Diagram& d, const Context& at, const std::vector<DiagramInput>& inputs,
                                        const std::vector<std::string>& outputs, double t_s) {
   const Coordinates c = coordinates_of(d);
-  Evaluator ev{d, c, {}, inputs, {}, {}, t_s, {}, {}};
+  // The scratch context: the run of `at` (states, live parameters, caches),
+  // without its host bindings; everything below perturbs only this one.
+  const std::unique_ptr<Context> scratch = d.make_context(at.seed);
+  scratch->copy_run_from(at);
+  Evaluator ev{d, *scratch, c, {}, {}, {}, t_s, {}, {}};
   for (const auto& in : inputs) {
-    Block* b = d.find_block(in.block);
+    const Block* b = d.find_block(in.block);
     if (!b) throw InputError(SourcePlace{}, "linearization input", "a source block of the diagram", "'" + in.block + "'");
-    const char* p = b->param_index("offset") >= 0 ? "offset" : b->param_index("value") >= 0 ? "value" : nullptr;
-    if (!p)
+    const int p = b->perturbation_param();
+    if (p < 0)
       throw InputError(SourcePlace{}, "linearization input '" + in.block + "'",
-                       "a shape source (with an `offset`) or a constant (with a `value`)",
+                       "a shape source (with an `offset`) or a constant (with a `value`): a source whose "
+                       "parameter adds to its output",
                        "a '" + b->type() + "' block");
-    const ParamInfo& info = b->params()[size_t(b->param_index(p))];
-    if (info.size != 1)
+    const ParamInfo& info = b->params()[size_t(p)];
+    if (info.size() != 1)
       throw InputError(SourcePlace{}, "linearization input '" + in.block + "'", "a scalar source",
-                       std::to_string(info.size) + " values");
-    ev.params.push_back(p);
-    ev.u0.push_back(*info.value);
+                       std::to_string(info.size()) + " values");
+    const std::span<const double> value = d.param(*scratch, in.block, info.name);
+    ev.param_at.push_back(size_t(value.data() - scratch->params.data()));
+    ev.u0.push_back(value[0]);
   }
   for (const auto& o : outputs) {
-    SignalRef s = d.find_signal_or_input(o);
+    const SignalSlot s = d.find_signal_or_input(o);
     if (s.size != 1)
       throw InputError(SourcePlace{}, "linearization output", "a scalar signal (write block.port[i])",
                        "'" + o + "' of size " + std::to_string(s.size));
-    ev.outs.push_back(s);
+    ev.out_at.push_back(size_t(s.offset));
   }
-  const std::vector<double> x_saved(d.x().begin(), d.x().end());
-  ev.x = x_saved;
-  ev.xdot.assign(x_saved.size(), 0.0);
+  const std::vector<double>& x0 = at.x;
+  ev.x = x0;
+  ev.xdot.assign(x0.size(), 0.0);
 
   const auto nz = Eigen::Index(c.names.size()), m = Eigen::Index(inputs.size()), p = Eigen::Index(outputs.size());
   Eigen::VectorXd z0(nz), u0(m);
   for (Eigen::Index i = 0; i < nz; ++i)
-    if (c.x_of_z[size_t(i)] >= 0) z0[i] = x_saved[size_t(c.x_of_z[size_t(i)])];
+    if (c.x_of_z[size_t(i)] >= 0) z0[i] = x0[size_t(c.x_of_z[size_t(i)])];
   for (const auto& q : c.quats) {
-    const Quaternion4 qq(x_saved[size_t(q.x_q0)], x_saved[size_t(q.x_q0 + 1)], x_saved[size_t(q.x_q0 + 2)],
-                         x_saved[size_t(q.x_q0 + 3)]);
+    const Quaternion4 qq(x0[size_t(q.x_q0)], x0[size_t(q.x_q0 + 1)], x0[size_t(q.x_q0 + 2)], x0[size_t(q.x_q0 + 3)]);
     const EulerAngles e = euler_from_quaternion(qq.normalized());
     z0[q.z_phi] = e.phi_rad;
     z0[q.z_phi + 1] = e.theta_rad;
@@ -170,10 +188,6 @@ DiagramLinearization linearize_diagram(Diagram& d, const std::vector<DiagramInpu
     lm.B.col(j) = (fp - fm) / (2 * h);
     lm.D.col(j) = (yp - ym) / (2 * h);
   }
-  // Leave the diagram as found.
-  ev.set_inputs(u0);
-  std::copy(x_saved.begin(), x_saved.end(), d.x().begin());
-  d.evaluate(t_s, d.x().data(), ev.xdot.data(), true);
 
   lm.state_names = c.names;
   for (const auto& in : inputs) lm.input_names.push_back(in.name.empty() ? in.block : in.name);

@@ -33,7 +33,7 @@
 #include "analysis/sweep.h"
 #include "cli/subcommands.h"
 #include "fdm/sixdof_block.h"
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 #include "sim/units.h"
 #include "sources/csv_series.h"
@@ -211,7 +211,7 @@ int run_linearize(const LinearizeCmd& a) {
         if (!cfg_inputs.has(c)) names.push_back(c);
     for (const auto& n : names) {
       const Block* b = dg.find_block(n);
-      if (!b || (b->param_index("offset") < 0 && b->param_index("value") < 0)) continue;
+      if (!b || b->perturbation_param() < 0) continue;
       const std::string unit = b->outputs().empty() ? "" : b->outputs()[0].unit;
       inputs.push_back({n, unit == "rad" ? n + "_rad" : n});
     }
@@ -219,7 +219,7 @@ int run_linearize(const LinearizeCmd& a) {
   std::vector<std::string> outputs;
   for (const auto& c : sc.record.columns)
     if (dg.find_signal_or_input(c.signal).size == 1) outputs.push_back(c.signal);
-  const DiagramLinearization dl = linearize_diagram(sim.diagram(), inputs, outputs, 0.0);
+  const DiagramLinearization dl = linearize_diagram(sim.diagram(), sim.context(), inputs, outputs, 0.0);
   text += format_linear_model(dl.model, "The scenario's diagram, numerical (about its initial state)") + "\n";
   write_text(out / "diagram.toml", state_space_toml(dl.model, header));
   j["diagram"] = dl.model;
@@ -295,7 +295,7 @@ int run_modes(const ModesCmd& a) {
   } else {
     Simulation sim(std::move(sc.diagram), sc.solver);
     sim.initialize();
-    const LinearModel m = linearize_diagram(sim.diagram(), {}, {}).model;
+    const LinearModel m = linearize_diagram(sim.diagram(), sim.context(), {}, {}).model;
     ModeSet set;
     for (const auto& r : eigenvalues(m.A)) {
       if (r.imag() < 0) continue;
@@ -417,7 +417,7 @@ int run_sweep(const SweepCmd& a) {
   sim.initialize();
   const std::string out_sig = resolve_output(sim.diagram(), out_name, a.s.scenario);
   const SignalRef u_ref = sim.signal(a.control + ".y");
-  const SignalRef y_ref = sim.diagram().find_signal_or_input(out_sig);
+  const SignalRef y_ref = sim.signal_or_input(out_sig);
   const size_t n = a.sweep.sample_count();
   std::vector<double> u, y;
   u.reserve(n);
@@ -528,15 +528,15 @@ int run_root_locus(const RootLocusCmd& a) {
   Scenario sc = load(a.s, wants_trim(a.s));
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
-  Diagram& dg = sim.diagram();
+  const Diagram& dg = sim.diagram();
   const Block* src = dg.find_block(a.to);
-  if (!src || (src->param_index("offset") < 0 && src->param_index("value") < 0))
+  if (!src || src->perturbation_param() < 0)
     throw InputError(SourcePlace{a.s.scenario, 0, 0}, "--to",
                      "a source block of the scenario (elevator, aileron, rudder, throttle or an [inputs] name) "
                      "with an offset or value",
                      "'" + a.to + "'");
   const std::string y = resolve_output(dg, a.from, a.s.scenario, "--from");
-  const LinearModel m = linearize_diagram(dg, {{a.to, a.to}}, {y}, 0.0).model;
+  const LinearModel m = linearize_diagram(dg, sim.context(), {{a.to, a.to}}, {y}, 0.0).model;
   const double d = m.D(0, 0);
   if (std::abs(d) > 1e-9)
     throw InputError(SourcePlace{a.s.scenario, 0, 0}, "loop " + y + " -> " + a.to,

@@ -5,8 +5,9 @@
 #include <fmt/format.h>
 
 #include "cli/subcommands.h"
+#include "app/all_blocks.h"
 #include "sim/block_registry.h"
-#include "sim/scenario.h"
+#include "app/scenario.h"
 
 namespace pheagle::cli {
 

@@ -13,17 +13,14 @@
 #include <spdlog/spdlog.h>
 #include <thread>
 
+#include "app/flight_assembly.h"
 #include "cli/subcommands.h"
 #include "io/joystick_source.h"
-#include "io/scenario_recording.h"
-#include "io/switchable_recorder.h"
-#include "sim/flight_session.h"
-#include "sim/scenario.h"
 #include "sim/stop_request.h"
 
 #ifdef PHEAGLE_HAVE_RENDER
-#include "render/offscreen_observer.h"
-#include "render/offscreen_run.h"
+#include "view/offscreen_observer.h"
+#include "view/offscreen_run.h"
 #include "ui/flight_director.h"
 #endif
 
@@ -108,25 +105,19 @@ int fly(const FlyArgs& a) {
 #endif
 
   // No display: the same flight off-screen.
-  std::vector<ScenarioOverride> overrides;
-  for (const auto& s : a.sets) overrides.push_back(parse_override(s));
-  Scenario sc = load_scenario(file, overrides);
-  const std::filesystem::path out =
-      a.out_dir.empty() ? std::filesystem::path("runs") / std::filesystem::path(file).stem() : std::filesystem::path(a.out_dir);
-  std::filesystem::create_directories(out);
-  std::ofstream(out / "scenario.toml") << "# The scenario as flown: " << file << "\n" << sc.config.to_toml() << "\n";
-  Simulation sim(std::move(sc.diagram), sc.solver);
-  sim.initialize();
-  FlightSession session(sim);
+  FlightAssemblyOptions fo;
+  fo.out = a.out_dir.empty() ? std::filesystem::path("runs") / std::filesystem::path(file).stem()
+                             : std::filesystem::path(a.out_dir);
+  fo.record = !a.no_record;
+  AssembledFlight flight;
+  assemble_flight(flight, file, a.sets, fo);
+  const Scenario& sc = flight.scenario;
+  const std::filesystem::path& out = flight.out;
+  Simulation& sim = *flight.sim;
+  FlightSession& session = *flight.session;
+  SwitchableRecorder* recorder = flight.recorder.get();
   if (sc.time_scale != 1) session.commands().push(Command::scale_time(sc.time_scale));
-  std::unique_ptr<SwitchableRecorder> recorder;
-  if (sc.record.enabled && !a.no_record && !sc.record.columns.empty()) {
-    recorder = std::make_unique<SwitchableRecorder>(out / sc.record.file, recorded_signals(sim.diagram(), sc.record),
-                                                    record_every_steps(sc.record, sc.dt_s, file));
-    session.add_observer(recorder.get());
-    session.set_recording(recorder.get());
-    recorder->start_recording(sim);
-  }
+  if (recorder) recorder->start_recording(sim);
   if (!a.headless)
     spdlog::warn("no display (DISPLAY and WAYLAND_DISPLAY are unset): flying off-screen instead; frames go to {}",
                  (out / "frames").string());
@@ -159,7 +150,7 @@ int fly(const FlyArgs& a) {
   o.hud = a.hud.empty() ? sc.display.hud : a.hud;
   o.width_px = a.width_px > 0 ? a.width_px : sc.display.width_px;
   o.height_px = a.height_px > 0 ? a.height_px : sc.display.height_px;
-  auto frames = std::make_unique<OffscreenObserver>(sim.diagram(), o);
+  auto frames = std::make_unique<OffscreenObserver>(sim.diagram(), sc.vehicle, o);
   session.add_observer(frames.get());
 #endif
   FlightRunOptions ro;

@@ -10,14 +10,14 @@
 
 #include "cli/subcommands.h"
 #include "io/csv_recorder.h"
-#include "io/scenario_recording.h"
+#include "app/scenario_recording.h"
 #include "sim/executive.h"
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/snapshot_source.h"
 #include "sim/stop_request.h"
 #ifdef PHEAGLE_HAVE_RENDER
-#include "render/offscreen_observer.h"
-#include "render/offscreen_run.h"
+#include "view/offscreen_observer.h"
+#include "view/offscreen_run.h"
 #include "render/view_presets.h"
 #endif
 
@@ -96,7 +96,7 @@ int run_scenario(const RunArgs& a) {
       if (cv.hud >= 0) v.hud = cv.hud == 1;
       o.custom_views.push_back(v);
     }
-    frames = std::make_unique<OffscreenObserver>(sim.diagram(), o);
+    frames = std::make_unique<OffscreenObserver>(sim.diagram(), sc.vehicle, o);
     observers.push_back(frames.get());
   }
 #endif
@@ -122,7 +122,8 @@ int run_scenario(const RunArgs& a) {
 #endif
   if (a.plot && recorder) write_run_plots(recorder->path(), out);
   if (r.frozen) {
-    spdlog::error("the simulation froze at t = {:.3f} s: a state became NaN or infinite", sim.time_s());
+    spdlog::error("the simulation froze at t = {:.3f} s: {} became NaN or infinite (the recording holds every row before)",
+                  sim.time_s(), sim.frozen_reason());
     return 3;
   }
   if (r.stopped_by_signal) return 128 + r.stopped_by_signal;

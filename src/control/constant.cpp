@@ -7,15 +7,17 @@
 namespace pheagle {
 
 ConstantBlock::ConstantBlock(std::string name, std::vector<double> value, const std::string& unit)
-    : Block("constant", std::move(name)), value_(std::move(value)),
-      n_(static_cast<int>(value_.size())) {
+    : Block("constant", std::move(name)), n_(static_cast<int>(value.size())) {
   PHEAGLE_ASSERT(n_ >= 1);
-  declare_output("y", n_, unit, false, "the constant value");
-  declare_param("value", value_.data(), n_, unit, true, "output value (one number per element)");
+  y_ = declare_output("y", n_, unit, false, "the constant value");
+  value_ = declare_param("value", std::move(value), unit, true,
+                         "output value (one number per element)");
+  set_perturbation_param(value_);
 }
 
-void ConstantBlock::calc_state_outputs(const StepContext&) {
-  std::copy(value_.begin(), value_.end(), out(0));
+void ConstantBlock::calc_state_outputs(const BlockContext& c) const {
+  const double* v = c.params(value_);
+  std::copy(v, v + n_, c.out(y_));
 }
 
 BlockType constant_block_type() {

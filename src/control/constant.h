@@ -4,7 +4,9 @@
 // @system constant
 //   output y [n, unit]: y = value (a state output: no inputs)
 // Parameters:
-//   value [n, unit] tunable: the output; its length sets n.
+//   value [n, unit] tunable: the output; its length sets n. It adds exactly
+//     to y, so it is the block's perturbation parameter (linearization and
+//     trim move the signal through it).
 //   unit  (text): the unit y declares ("" = unchecked).
 // No states.
 #include <memory>
@@ -19,11 +21,12 @@ namespace pheagle {
 class ConstantBlock final : public Block {
  public:
   ConstantBlock(std::string name, std::vector<double> value, const std::string& unit);
-  void calc_state_outputs(const StepContext& c) override;
+  void calc_state_outputs(const BlockContext& c) const override;
 
  private:
-  std::vector<double> value_;
   int n_;
+  OutputPort y_;
+  Param value_;
 };
 
 BlockType constant_block_type();

@@ -6,17 +6,18 @@ namespace pheagle {
 
 DeadBandBlock::DeadBandBlock(std::string name, double start, double end, int size,
                              const std::string& unit)
-    : Block("dead_band", std::move(name)), start_(start), end_(end), n_(size) {
-  declare_input("u", n_, unit, true, "input");
-  declare_output("y", n_, unit, true, "u with the zone [start, end] removed");
-  declare_param("start", &start_, 1, unit, true, "lower edge of the dead zone");
-  declare_param("end", &end_, 1, unit, true, "upper edge of the dead zone");
+    : Block("dead_band", std::move(name)), n_(size) {
+  u_ = declare_input("u", n_, unit, true, "input");
+  y_ = declare_output("y", n_, unit, true, "u with the zone [start, end] removed");
+  start_ = declare_param("start", start, unit, true, "lower edge of the dead zone");
+  end_ = declare_param("end", end, unit, true, "upper edge of the dead zone");
 }
 
-void DeadBandBlock::calc_direct_outputs(const StepContext&) {
-  const double* u = in(0);
-  double* y = out(0);
-  for (int i = 0; i < n_; ++i) y[i] = dead_band(u[i], start_, end_);
+void DeadBandBlock::calc_direct_outputs(const BlockContext& c) const {
+  const double* u = c.in(u_);
+  double* y = c.out(y_);
+  const double start = c.param(start_), end = c.param(end_);
+  for (int i = 0; i < n_; ++i) y[i] = dead_band(u[i], start, end);
 }
 
 BlockType dead_band_block_type() {

@@ -30,11 +30,13 @@ inline double dead_band(double u, double start, double end) {
 class DeadBandBlock final : public Block {
  public:
   DeadBandBlock(std::string name, double start, double end, int size, const std::string& unit);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  double start_, end_;
   int n_;
+  InputPort u_;
+  OutputPort y_;
+  Param start_, end_;
 };
 
 BlockType dead_band_block_type();

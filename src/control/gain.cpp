@@ -5,34 +5,33 @@
 namespace pheagle {
 
 GainBlock::GainBlock(std::string name, double k, int size, const std::string& unit)
-    : Block("gain", std::move(name)), k_{k}, rows_(size), cols_(size), scalar_(true) {
+    : Block("gain", std::move(name)), rows_(size), cols_(size), scalar_(true) {
   declare_ports(unit);
-  declare_param("k", k_.data(), 1, "", true, "gain applied to every element");
+  k_ = declare_param("k", k, "", true, "gain applied to every element");
 }
 
 GainBlock::GainBlock(std::string name, std::vector<double> k_row_major, int rows, int cols,
                      const std::string& unit)
-    : Block("gain", std::move(name)), k_(std::move(k_row_major)), rows_(rows), cols_(cols),
-      scalar_(false) {
-  PHEAGLE_ASSERT(static_cast<int>(k_.size()) == rows_ * cols_);
+    : Block("gain", std::move(name)), rows_(rows), cols_(cols), scalar_(false) {
+  PHEAGLE_ASSERT(static_cast<int>(k_row_major.size()) == rows_ * cols_);
   declare_ports(unit);
-  declare_param("k", k_.data(), rows_ * cols_, "", true, "gain matrix, row-major (rows = y, cols = u)");
+  k_ = declare_param("k", std::move(k_row_major), "", true, "gain matrix, row-major (rows = y, cols = u)");
 }
 
 void GainBlock::declare_ports(const std::string& unit) {
-  declare_input("u", cols_, unit, true, "input");
-  declare_output("y", rows_, unit, true, "k times u");
+  u_ = declare_input("u", cols_, unit, true, "input");
+  y_ = declare_output("y", rows_, unit, true, "k times u");
 }
 
-void GainBlock::calc_direct_outputs(const StepContext&) {
-  const double* u = in(0);
-  double* y = out(0);
+void GainBlock::calc_direct_outputs(const BlockContext& ctx) const {
+  const double* u = ctx.in(u_);
+  double* y = ctx.out(y_);
   if (scalar_) {
-    const double k = k_[0];
+    const double k = ctx.param(k_);
     for (int i = 0; i < rows_; ++i) y[i] = k * u[i];
     return;
   }
-  const double* k = k_.data();
+  const double* k = ctx.params(k_);
   for (int r = 0; r < rows_; ++r) {
     double s = 0;
     for (int c = 0; c < cols_; ++c) s += k[r * cols_ + c] * u[c];

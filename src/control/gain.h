@@ -25,13 +25,15 @@ class GainBlock final : public Block {
   // Matrix gain, row-major k_rows x k_cols.
   GainBlock(std::string name, std::vector<double> k_row_major, int rows, int cols,
             const std::string& unit);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
   void declare_ports(const std::string& unit);
-  std::vector<double> k_;
   int rows_, cols_;
   bool scalar_;
+  InputPort u_;
+  OutputPort y_;
+  Param k_;
 };
 
 BlockType gain_block_type();

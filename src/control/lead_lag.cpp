@@ -8,46 +8,47 @@ namespace pheagle {
 
 LeadLagBlock::LeadLagBlock(std::string name, double k, double t1_s, double t2_s,
                            std::vector<double> initial, const std::string& unit)
-    : Block("lead_lag", std::move(name)), k_(k), t1_s_(t1_s), t2_s_(t2_s),
-      initial_(std::move(initial)), n_(static_cast<int>(initial_.size())) {
+    : Block("lead_lag", std::move(name)), n_(static_cast<int>(initial.size())) {
   PHEAGLE_ASSERT(n_ >= 1);
-  declare_input("u", n_, unit, true, "input");
-  declare_output("y", n_, unit, true, "compensated input");
+  u_ = declare_input("u", n_, unit, true, "input");
+  y_ = declare_output("y", n_, unit, true, "compensated input");
   for (int i = 0; i < n_; ++i)
     declare_continuous_state(element_name("x", i, n_), unit);
-  declare_param("k", &k_, 1, "", true, "gain");
-  declare_param("t1_s", &t1_s_, 1, "s", true, "numerator (lead) time constant");
-  declare_param("t2_s", &t2_s_, 1, "s", true, "denominator (lag) time constant (> 0)");
-  declare_param("initial", initial_.data(), n_, unit, false, "low-passed input at start");
-  on_param_changed(-1);
+  k_ = declare_param("k", k, "", true, "gain");
+  t1_ = declare_param("t1_s", t1_s, "s", true, "numerator (lead) time constant");
+  t2_ = declare_param("t2_s", t2_s, "s", true, "denominator (lag) time constant (> 0)");
+  initial_ = declare_param("initial", std::move(initial), unit, false, "low-passed input at start");
+  derived_ = declare_cache(3);
 }
 
-void LeadLagBlock::prepare(double base_dt_s) {
-  t2_floor_s_ = time_constant_floor(base_dt_s);
-  on_param_changed(-1);
+void LeadLagBlock::prepare(double base_dt_s) { t2_floor_s_ = time_constant_floor(base_dt_s); }
+
+void LeadLagBlock::on_params_changed(const BlockContext& c) const {
+  double* t1 = c.param_data(t1_);
+  double* t2 = c.param_data(t2_);
+  *t1 = std::max(*t1, 0.0);
+  *t2 = std::max(*t2, t2_floor_s_);
+  double* d = c.cache(derived_);
+  d[kInvT2] = 1.0 / *t2;
+  d[kD] = c.param(k_) * *t1 * d[kInvT2];
+  d[kC] = c.param(k_) - d[kD];
 }
 
-void LeadLagBlock::on_param_changed(int) {
-  t1_s_ = std::max(t1_s_, 0.0);
-  t2_s_ = std::max(t2_s_, t2_floor_s_);
-  inv_t2_ = 1.0 / t2_s_;
-  d_ = k_ * t1_s_ * inv_t2_;
-  c_ = k_ - d_;
+void LeadLagBlock::initialize(const BlockContext& c, double* x, double*) const {
+  std::copy(c.params(initial_), c.params(initial_) + n_, x);
 }
 
-void LeadLagBlock::initialize(double* x, double*) const {
-  std::copy(initial_.begin(), initial_.end(), x);
+void LeadLagBlock::calc_direct_outputs(const BlockContext& c) const {
+  const double* u = c.in(u_);
+  double* y = c.out(y_);
+  const double* d = c.cache(derived_);
+  for (int i = 0; i < n_; ++i) y[i] = d[kD] * u[i] + d[kC] * c.x()[i];
 }
 
-void LeadLagBlock::calc_direct_outputs(const StepContext& c) {
-  const double* u = in(0);
-  double* y = out(0);
-  for (int i = 0; i < n_; ++i) y[i] = d_ * u[i] + c_ * c.x[i];
-}
-
-void LeadLagBlock::calc_derivatives(const StepContext& c, double* xdot) const {
-  const double* u = in(0);
-  for (int i = 0; i < n_; ++i) xdot[i] = (u[i] - c.x[i]) * inv_t2_;
+void LeadLagBlock::calc_derivatives(const BlockContext& c, double* xdot) const {
+  const double* u = c.in(u_);
+  const double inv_t2 = c.cache(derived_)[kInvT2];
+  for (int i = 0; i < n_; ++i) xdot[i] = (u[i] - c.x()[i]) * inv_t2;
 }
 
 BlockType lead_lag_block_type() {

@@ -25,16 +25,18 @@ class LeadLagBlock final : public Block {
   LeadLagBlock(std::string name, double k, double t1_s, double t2_s, std::vector<double> initial,
                const std::string& unit);
   void prepare(double base_dt_s) override;
-  void initialize(double* x, double* xd) const override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_derivatives(const StepContext& c, double* xdot) const override;
-  void on_param_changed(int param_index) override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_derivatives(const BlockContext& c, double* xdot) const override;
+  void on_params_changed(const BlockContext& c) const override;
 
  private:
-  double k_, t1_s_, t2_s_;
-  std::vector<double> initial_;
   int n_;
-  double d_ = 0, c_ = 0, inv_t2_ = 0;  // y = d u + c x
+  InputPort u_;
+  OutputPort y_;
+  Param k_, t1_, t2_, initial_;
+  CacheSlot derived_;                  // y = d u + c x, x' = (u - x) / t2
+  enum { kD, kC, kInvT2 };
   double t2_floor_s_ = 1e-9;           // half the base step once prepared
 };
 

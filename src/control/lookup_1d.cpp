@@ -8,23 +8,20 @@ namespace pheagle {
 Lookup1dBlock::Lookup1dBlock(std::string name, std::vector<double> breakpoints,
                              std::vector<double> table, bool clamp, int size,
                              const std::string& u_unit, const std::string& y_unit)
-    : Block("lookup_1d", std::move(name)), breakpoints_(std::move(breakpoints)),
-      table_(std::move(table)), clamp_(clamp ? 1.0 : 0.0), n_(size) {
-  PHEAGLE_ASSERT(!breakpoints_.empty() && breakpoints_.size() == table_.size());
-  const int np = static_cast<int>(table_.size());
-  declare_input("u", n_, u_unit, true, "look-up argument");
-  declare_output("y", n_, y_unit, true, "interpolated table value");
-  declare_param("breakpoints", breakpoints_.data(), np, u_unit, false, "strictly increasing arguments");
-  declare_param("table", table_.data(), np, y_unit, true, "value at each breakpoint");
-  declare_param("clamp", &clamp_, 1, "", false, "1: hold end values outside; 0: extrapolate");
+    : Block("lookup_1d", std::move(name)), breakpoints_(std::move(breakpoints)), clamp_(clamp),
+      n_(size), np_(static_cast<int>(table.size())) {
+  PHEAGLE_ASSERT(!breakpoints_.empty() && breakpoints_.size() == table.size());
+  u_ = declare_input("u", n_, u_unit, true, "look-up argument");
+  y_ = declare_output("y", n_, y_unit, true, "interpolated table value");
+  declare_param("breakpoints", breakpoints_, u_unit, false, "strictly increasing arguments");
+  table_ = declare_param("table", std::move(table), y_unit, true, "value at each breakpoint");
+  declare_param("clamp", clamp ? 1.0 : 0.0, "", false, "1: hold end values outside; 0: extrapolate");
 }
 
-void Lookup1dBlock::calc_direct_outputs(const StepContext&) {
-  const double* u = in(0);
-  double* y = out(0);
-  const int np = static_cast<int>(table_.size());
-  for (int i = 0; i < n_; ++i)
-    y[i] = interpolate_1d(breakpoints_.data(), table_.data(), np, u[i], clamp_ != 0.0);
+void Lookup1dBlock::calc_direct_outputs(const BlockContext& c) const {
+  const double* u = c.in(u_);
+  double* y = c.out(y_);
+  for (int i = 0; i < n_; ++i) y[i] = interpolate_1d(breakpoints_.data(), c.params(table_), np_, u[i], clamp_);
 }
 
 std::vector<double> read_breakpoints(const Config& p, const std::string& key,

@@ -26,12 +26,15 @@ class Lookup1dBlock final : public Block {
  public:
   Lookup1dBlock(std::string name, std::vector<double> breakpoints, std::vector<double> table,
                 bool clamp, int size, const std::string& u_unit, const std::string& y_unit);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  std::vector<double> breakpoints_, table_;
-  double clamp_;
-  int n_;
+  std::vector<double> breakpoints_;  // fixed at load
+  bool clamp_;
+  int n_, np_;
+  InputPort u_;
+  OutputPort y_;
+  Param table_;
 };
 
 BlockType lookup_1d_block_type();

@@ -12,25 +12,21 @@ Lookup2dBlock::Lookup2dBlock(std::string name, std::vector<double> row_breakpoin
                              const std::string& u1_unit, const std::string& u2_unit,
                              const std::string& y_unit)
     : Block("lookup_2d", std::move(name)), rows_(std::move(row_breakpoints)),
-      cols_(std::move(col_breakpoints)), table_(std::move(table_row_major)),
-      clamp_(clamp ? 1.0 : 0.0) {
-  PHEAGLE_ASSERT(!rows_.empty() && !cols_.empty() && table_.size() == rows_.size() * cols_.size());
-  declare_input("u1", 1, u1_unit, true, "row argument");
-  declare_input("u2", 1, u2_unit, true, "column argument");
-  declare_output("y", 1, y_unit, true, "interpolated table value");
-  declare_param("row_breakpoints", rows_.data(), static_cast<int>(rows_.size()), u1_unit, false,
-                "strictly increasing row arguments");
-  declare_param("col_breakpoints", cols_.data(), static_cast<int>(cols_.size()), u2_unit, false,
-                "strictly increasing column arguments");
-  declare_param("table", table_.data(), static_cast<int>(table_.size()), y_unit, true,
-                "values, row-major");
-  declare_param("clamp", &clamp_, 1, "", false, "1: hold edge values outside; 0: extrapolate");
+      cols_(std::move(col_breakpoints)), clamp_(clamp) {
+  PHEAGLE_ASSERT(!rows_.empty() && !cols_.empty() && table_row_major.size() == rows_.size() * cols_.size());
+  u1_ = declare_input("u1", 1, u1_unit, true, "row argument");
+  u2_ = declare_input("u2", 1, u2_unit, true, "column argument");
+  y_ = declare_output("y", 1, y_unit, true, "interpolated table value");
+  declare_param("row_breakpoints", rows_, u1_unit, false, "strictly increasing row arguments");
+  declare_param("col_breakpoints", cols_, u2_unit, false, "strictly increasing column arguments");
+  table_ = declare_param("table", std::move(table_row_major), y_unit, true, "values, row-major");
+  declare_param("clamp", clamp ? 1.0 : 0.0, "", false, "1: hold edge values outside; 0: extrapolate");
 }
 
-void Lookup2dBlock::calc_direct_outputs(const StepContext&) {
-  out(0)[0] = interpolate_2d(rows_.data(), static_cast<int>(rows_.size()), cols_.data(),
-                             static_cast<int>(cols_.size()), table_.data(), in(0)[0], in(1)[0],
-                             clamp_ != 0.0);
+void Lookup2dBlock::calc_direct_outputs(const BlockContext& c) const {
+  c.out(y_)[0] = interpolate_2d(rows_.data(), static_cast<int>(rows_.size()), cols_.data(),
+                                static_cast<int>(cols_.size()), c.params(table_), c.in(u1_)[0], c.in(u2_)[0],
+                                clamp_);
 }
 
 BlockType lookup_2d_block_type() {

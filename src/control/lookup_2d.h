@@ -29,11 +29,14 @@ class Lookup2dBlock final : public Block {
                 std::vector<double> col_breakpoints, std::vector<double> table_row_major,
                 bool clamp, const std::string& u1_unit, const std::string& u2_unit,
                 const std::string& y_unit);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  std::vector<double> rows_, cols_, table_;
-  double clamp_;
+  std::vector<double> rows_, cols_;  // fixed at load
+  bool clamp_;
+  InputPort u1_, u2_;
+  OutputPort y_;
+  Param table_;
 };
 
 BlockType lookup_2d_block_type();

@@ -9,75 +9,80 @@ namespace pheagle {
 
 LowPassBlock::LowPassBlock(std::string name, double k, double tau_s, std::vector<double> initial,
                            const std::string& unit)
-    : Block("low_pass", std::move(name)), k_(k), tau_s_(tau_s), initial_(std::move(initial)),
-      n_(static_cast<int>(initial_.size())), second_(false) {
-  declare_common(unit);
-  declare_param("tau_s", &tau_s_, 1, "s", true, "time constant (> 0)");
-  on_param_changed(-1);
+    : Block("low_pass", std::move(name)), n_(static_cast<int>(initial.size())), second_(false) {
+  declare_common(unit, k, std::move(initial));
+  tau_ = declare_param("tau_s", tau_s, "s", true, "time constant (> 0)");
 }
 
 LowPassBlock::LowPassBlock(std::string name, double k, double wn_radps, double zeta,
                            std::vector<double> initial, const std::string& unit)
-    : Block("low_pass", std::move(name)), k_(k), wn_radps_(wn_radps), zeta_(zeta),
-      initial_(std::move(initial)), n_(static_cast<int>(initial_.size())), second_(true) {
-  declare_common(unit);
-  declare_param("wn_radps", &wn_radps_, 1, "rad/s", true, "natural frequency (> 0)");
-  declare_param("zeta", &zeta_, 1, "", true, "damping ratio (>= 0)");
-  on_param_changed(-1);
+    : Block("low_pass", std::move(name)), n_(static_cast<int>(initial.size())), second_(true) {
+  declare_common(unit, k, std::move(initial));
+  wn_ = declare_param("wn_radps", wn_radps, "rad/s", true, "natural frequency (> 0)");
+  zeta_ = declare_param("zeta", zeta, "", true, "damping ratio (>= 0)");
 }
 
-void LowPassBlock::declare_common(const std::string& unit) {
+void LowPassBlock::declare_common(const std::string& unit, double k, std::vector<double> initial) {
   PHEAGLE_ASSERT(n_ >= 1);
-  declare_input("u", n_, unit, false, "input");
-  declare_output("y", n_, unit, false, "filtered input");
+  u_ = declare_input("u", n_, unit, false, "input");
+  y_ = declare_output("y", n_, unit, false, "filtered input");
   for (int i = 0; i < n_; ++i) {
     declare_continuous_state(element_name("x", i, n_), unit);
     if (second_) declare_continuous_state(element_name("x_dot", i, n_), rate_unit_of(unit));
   }
-  declare_param("k", &k_, 1, "", true, "DC gain");
-  declare_param("initial", initial_.data(), n_, unit, false, "output at start");
+  k_ = declare_param("k", k, "", true, "DC gain");
+  initial_ = declare_param("initial", std::move(initial), unit, false, "output at start");
+  derived_ = declare_cache(3);
 }
+
+void LowPassBlock::prepare(double base_dt_s) { tau_floor_s_ = time_constant_floor(base_dt_s); }
 
 // Live values that would make the filter meaningless are pulled back to the
 // nearest valid one (a hook cannot reject them).
-void LowPassBlock::prepare(double base_dt_s) {
-  tau_floor_s_ = time_constant_floor(base_dt_s);
-  on_param_changed(-1);
+void LowPassBlock::on_params_changed(const BlockContext& c) const {
+  double* d = c.cache(derived_);
+  if (!second_) {
+    double* tau = c.param_data(tau_);
+    *tau = std::max(*tau, tau_floor_s_);
+    d[kInvTau] = 1.0 / *tau;
+    return;
+  }
+  double* wn = c.param_data(wn_);
+  double* zeta = c.param_data(zeta_);
+  *wn = std::max(*wn, 1e-9);
+  *zeta = std::max(*zeta, 0.0);
+  d[kWn2] = *wn * *wn;
+  d[kTwoZetaWn] = 2.0 * *zeta * *wn;
 }
 
-void LowPassBlock::on_param_changed(int) {
-  tau_s_ = std::max(tau_s_, tau_floor_s_);
-  wn_radps_ = std::max(wn_radps_, 1e-9);
-  zeta_ = std::max(zeta_, 0.0);
-  inv_tau_ = 1.0 / tau_s_;
-  wn2_ = wn_radps_ * wn_radps_;
-  two_zeta_wn_ = 2.0 * zeta_ * wn_radps_;
-}
-
-void LowPassBlock::initialize(double* x, double*) const {
+void LowPassBlock::initialize(const BlockContext& c, double* x, double*) const {
   const int per = second_ ? 2 : 1;
+  const double* initial = c.params(initial_);
   for (int i = 0; i < n_; ++i) {
-    x[per * i] = initial_[static_cast<size_t>(i)];
+    x[per * i] = initial[i];
     if (second_) x[per * i + 1] = 0.0;
   }
 }
 
-void LowPassBlock::calc_state_outputs(const StepContext& c) {
-  double* y = out(0);
+void LowPassBlock::calc_state_outputs(const BlockContext& c) const {
+  double* y = c.out(y_);
   const int per = second_ ? 2 : 1;
-  for (int i = 0; i < n_; ++i) y[i] = c.x[per * i];
+  for (int i = 0; i < n_; ++i) y[i] = c.x()[per * i];
 }
 
-void LowPassBlock::calc_derivatives(const StepContext& c, double* xdot) const {
-  const double* u = in(0);
+void LowPassBlock::calc_derivatives(const BlockContext& c, double* xdot) const {
+  const double* u = c.in(u_);
+  const double* d = c.cache(derived_);
+  const double k = c.param(k_);
+  const double* xs = c.x();
   if (!second_) {
-    for (int i = 0; i < n_; ++i) xdot[i] = (k_ * u[i] - c.x[i]) * inv_tau_;
+    for (int i = 0; i < n_; ++i) xdot[i] = (k * u[i] - xs[i]) * d[kInvTau];
     return;
   }
   for (int i = 0; i < n_; ++i) {
-    const double x = c.x[2 * i], v = c.x[2 * i + 1];
+    const double x = xs[2 * i], v = xs[2 * i + 1];
     xdot[2 * i] = v;
-    xdot[2 * i + 1] = wn2_ * (k_ * u[i] - x) - two_zeta_wn_ * v;
+    xdot[2 * i + 1] = d[kWn2] * (k * u[i] - x) - d[kTwoZetaWn] * v;
   }
 }
 

@@ -32,20 +32,22 @@ class LowPassBlock final : public Block {
   LowPassBlock(std::string name, double k, double wn_radps, double zeta,
                std::vector<double> initial, const std::string& unit);
   void prepare(double base_dt_s) override;
-  void initialize(double* x, double* xd) const override;
-  void calc_state_outputs(const StepContext& c) override;
-  void calc_derivatives(const StepContext& c, double* xdot) const override;
-  void on_param_changed(int param_index) override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_state_outputs(const BlockContext& c) const override;
+  void calc_derivatives(const BlockContext& c, double* xdot) const override;
+  void on_params_changed(const BlockContext& c) const override;
 
   bool second_order() const { return second_; }
 
  private:
-  void declare_common(const std::string& unit);
-  double k_, tau_s_ = 1, wn_radps_ = 1, zeta_ = 0.7;
-  std::vector<double> initial_;
+  void declare_common(const std::string& unit, double k, std::vector<double> initial);
   int n_;
   bool second_;
-  double inv_tau_ = 1, wn2_ = 1, two_zeta_wn_ = 1.4;
+  InputPort u_;
+  OutputPort y_;
+  Param k_, tau_, wn_, zeta_, initial_;  // tau_ first order; wn_, zeta_ second
+  CacheSlot derived_;
+  enum { kInvTau, kWn2, kTwoZetaWn };
   double tau_floor_s_ = 1e-9;  // half the base step once prepared
 };
 

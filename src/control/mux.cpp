@@ -25,41 +25,39 @@ std::vector<int> read_sizes(const Config& p) {
 }  // namespace
 
 MuxBlock::MuxBlock(std::string name, const std::vector<int>& sizes, const std::string& unit)
-    : Block("mux", std::move(name)), sizes_(as_doubles(sizes)), sizes_int_(sizes) {
+    : Block("mux", std::move(name)), sizes_(sizes) {
   PHEAGLE_ASSERT(!sizes.empty());
   for (size_t i = 0; i < sizes.size(); ++i)
-    declare_input(indexed_name("u", static_cast<int>(i) + 1), sizes[i], unit, true,
-                  indexed_name("piece ", static_cast<int>(i) + 1));
-  declare_output("y", std::accumulate(sizes.begin(), sizes.end(), 0), unit, true,
-                 "the inputs one after another");
-  declare_param("sizes", sizes_.data(), static_cast<int>(sizes_.size()), "", false,
-                "width of each input");
+    u_.push_back(declare_input(indexed_name("u", static_cast<int>(i) + 1), sizes[i], unit, true,
+                               indexed_name("piece ", static_cast<int>(i) + 1)));
+  y_ = declare_output("y", std::accumulate(sizes.begin(), sizes.end(), 0), unit, true,
+                      "the inputs one after another");
+  declare_param("sizes", as_doubles(sizes), "", false, "width of each input");
 }
 
-void MuxBlock::calc_direct_outputs(const StepContext&) {
-  double* y = out(0);
-  for (size_t i = 0; i < sizes_int_.size(); ++i) {
-    const double* u = in(static_cast<int>(i));
-    y = std::copy(u, u + sizes_int_[i], y);
+void MuxBlock::calc_direct_outputs(const BlockContext& c) const {
+  double* y = c.out(y_);
+  for (size_t i = 0; i < sizes_.size(); ++i) {
+    const double* u = c.in(u_[i]);
+    y = std::copy(u, u + sizes_[i], y);
   }
 }
 
 DemuxBlock::DemuxBlock(std::string name, const std::vector<int>& sizes, const std::string& unit)
-    : Block("demux", std::move(name)), sizes_(as_doubles(sizes)), sizes_int_(sizes) {
+    : Block("demux", std::move(name)), sizes_(sizes) {
   PHEAGLE_ASSERT(!sizes.empty());
-  declare_input("u", std::accumulate(sizes.begin(), sizes.end(), 0), unit, true, "vector to split");
+  u_ = declare_input("u", std::accumulate(sizes.begin(), sizes.end(), 0), unit, true, "vector to split");
   for (size_t i = 0; i < sizes.size(); ++i)
-    declare_output(indexed_name("y", static_cast<int>(i) + 1), sizes[i], unit, true,
-                   indexed_name("piece ", static_cast<int>(i) + 1));
-  declare_param("sizes", sizes_.data(), static_cast<int>(sizes_.size()), "", false,
-                "width of each output");
+    y_.push_back(declare_output(indexed_name("y", static_cast<int>(i) + 1), sizes[i], unit, true,
+                                indexed_name("piece ", static_cast<int>(i) + 1)));
+  declare_param("sizes", as_doubles(sizes), "", false, "width of each output");
 }
 
-void DemuxBlock::calc_direct_outputs(const StepContext&) {
-  const double* u = in(0);
-  for (size_t i = 0; i < sizes_int_.size(); ++i) {
-    std::copy(u, u + sizes_int_[i], out(static_cast<int>(i)));
-    u += sizes_int_[i];
+void DemuxBlock::calc_direct_outputs(const BlockContext& c) const {
+  const double* u = c.in(u_);
+  for (size_t i = 0; i < sizes_.size(); ++i) {
+    std::copy(u, u + sizes_[i], c.out(y_[i]));
+    u += sizes_[i];
   }
 }
 

@@ -18,11 +18,12 @@ namespace pheagle {
 class MuxBlock final : public Block {
  public:
   MuxBlock(std::string name, const std::vector<int>& sizes, const std::string& unit);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  std::vector<double> sizes_;  // as a parameter (documentation); sizes_int_ is used
-  std::vector<int> sizes_int_;
+  std::vector<int> sizes_;
+  std::vector<InputPort> u_;
+  OutputPort y_;
 };
 
 // demux: splits a vector signal into pieces.
@@ -35,11 +36,12 @@ class MuxBlock final : public Block {
 class DemuxBlock final : public Block {
  public:
   DemuxBlock(std::string name, const std::vector<int>& sizes, const std::string& unit);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  std::vector<double> sizes_;
-  std::vector<int> sizes_int_;
+  std::vector<int> sizes_;
+  InputPort u_;
+  std::vector<OutputPort> y_;
 };
 
 BlockType mux_block_type();

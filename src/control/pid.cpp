@@ -6,49 +6,52 @@
 
 namespace pheagle {
 
-PidBlock::PidBlock(std::string name, const PidGains& gains, const std::string& unit)
-    : Block("pid", std::move(name)), g_(gains) {
-  declare_input("u", 1, "", true, "error e = reference - measurement");
-  declare_output("y", 1, unit, true, "command, limited to [y_min, y_max]");
+PidBlock::PidBlock(std::string name, const PidGains& g, const std::string& unit)
+    : Block("pid", std::move(name)) {
+  u_ = declare_input("u", 1, "", true, "error e = reference - measurement");
+  y_ = declare_output("y", 1, unit, true, "command, limited to [y_min, y_max]");
   declare_continuous_state("i", unit);
   declare_continuous_state("d_f", "");
-  declare_param("kp", &g_.kp, 1, "", true, "proportional gain");
-  declare_param("ki", &g_.ki, 1, "", true, "integral gain, 1/s");
-  declare_param("kd", &g_.kd, 1, "", true, "derivative gain, s");
-  declare_param("tau_d_s", &g_.tau_d_s, 1, "s", true, "derivative filter time constant");
-  declare_param("y_min", &g_.y_min, 1, unit, true, "lower output limit");
-  declare_param("y_max", &g_.y_max, 1, unit, true, "upper output limit");
-  declare_param("kb", &g_.kb, 1, "", true, "anti-windup back-calculation gain, 1/s (0 = off)");
-  declare_param("initial_i", &g_.initial_i, 1, unit, false, "integral term at start");
-  inv_tau_d_ = 1.0 / g_.tau_d_s;
+  kp_ = declare_param("kp", g.kp, "", true, "proportional gain");
+  ki_ = declare_param("ki", g.ki, "", true, "integral gain, 1/s");
+  kd_ = declare_param("kd", g.kd, "", true, "derivative gain, s");
+  tau_d_ = declare_param("tau_d_s", g.tau_d_s, "s", true, "derivative filter time constant");
+  y_min_ = declare_param("y_min", g.y_min, unit, true, "lower output limit");
+  y_max_ = declare_param("y_max", g.y_max, unit, true, "upper output limit");
+  kb_ = declare_param("kb", g.kb, "", true, "anti-windup back-calculation gain, 1/s (0 = off)");
+  initial_i_ = declare_param("initial_i", g.initial_i, unit, false, "integral term at start");
+  cache_ = declare_cache(4);
 }
 
-void PidBlock::prepare(double base_dt_s) {
-  tau_floor_s_ = time_constant_floor(base_dt_s);
-  on_param_changed(-1);
+void PidBlock::prepare(double base_dt_s) { tau_floor_s_ = time_constant_floor(base_dt_s); }
+
+void PidBlock::on_params_changed(const BlockContext& c) const {
+  double* tau = c.param_data(tau_d_);
+  *tau = std::max(*tau, tau_floor_s_);
+  c.cache(cache_)[kInvTau] = 1.0 / *tau;
 }
 
-void PidBlock::on_param_changed(int) {
-  g_.tau_d_s = std::max(g_.tau_d_s, tau_floor_s_);
-  inv_tau_d_ = 1.0 / g_.tau_d_s;
+void PidBlock::initialize(const BlockContext& c, double* x, double*) const {
+  x[kI] = c.param(initial_i_);
+  x[kDf] = 0.0;
 }
 
-void PidBlock::initialize(double* x, double*) const {
-  x[0] = g_.initial_i;
-  x[1] = 0.0;
+void PidBlock::calc_direct_outputs(const BlockContext& c) const {
+  double* k = c.cache(cache_);
+  const double e = c.in(u_)[0];
+  const double d = c.param(kd_) * (e - c.x()[kDf]) * k[kInvTau];
+  const double v = c.param(kp_) * e + c.x()[kI] + d;
+  const double y = std::min(std::max(v, c.param(y_min_)), c.param(y_max_));
+  k[kE] = e;
+  k[kV] = v;
+  k[kY] = y;
+  c.out(y_)[0] = y;
 }
 
-void PidBlock::calc_direct_outputs(const StepContext& c) {
-  e_ = in(0)[0];
-  const double d = g_.kd * (e_ - c.x[1]) * inv_tau_d_;
-  v_ = g_.kp * e_ + c.x[0] + d;
-  y_ = std::min(std::max(v_, g_.y_min), g_.y_max);
-  out(0)[0] = y_;
-}
-
-void PidBlock::calc_derivatives(const StepContext& c, double* xdot) const {
-  xdot[0] = g_.ki * e_ + g_.kb * (y_ - v_);
-  xdot[1] = (e_ - c.x[1]) * inv_tau_d_;
+void PidBlock::calc_derivatives(const BlockContext& c, double* xdot) const {
+  const double* k = c.cache(cache_);
+  xdot[kI] = c.param(ki_) * k[kE] + c.param(kb_) * (k[kY] - k[kV]);
+  xdot[kDf] = (k[kE] - c.x()[kDf]) * k[kInvTau];
 }
 
 BlockType pid_block_type() {

@@ -53,17 +53,21 @@ class PidBlock final : public Block {
  public:
   PidBlock(std::string name, const PidGains& gains, const std::string& unit);
   void prepare(double base_dt_s) override;
-  void initialize(double* x, double* xd) const override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_derivatives(const StepContext& c, double* xdot) const override;
-  void on_param_changed(int param_index) override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_derivatives(const BlockContext& c, double* xdot) const override;
+  void on_params_changed(const BlockContext& c) const override;
 
  private:
-  PidGains g_;
+  InputPort u_;
+  OutputPort y_;
+  Param kp_, ki_, kd_, tau_d_, y_min_, y_max_, kb_, initial_i_;
   double tau_floor_s_ = 0;
-  double inv_tau_d_ = 0;
-  // Cached by calc_direct_outputs for calc_derivatives (same state and time).
-  double e_ = 0, v_ = 0, y_ = 0;
+  // 1/tau_d (derived), then e, v, y from calc_direct_outputs for
+  // calc_derivatives (same state and time).
+  CacheSlot cache_;
+  enum { kInvTau, kE, kV, kY };
+  enum State { kI, kDf };  // continuous states: the integral, the derivative filter
 };
 
 BlockType pid_block_type();

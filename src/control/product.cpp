@@ -9,18 +9,18 @@ ProductBlock::ProductBlock(std::string name, std::vector<double> divide, int siz
       count_(static_cast<int>(divide_.size())) {
   PHEAGLE_ASSERT(count_ >= 1 && n_ >= 1 && divide_[0] == 0.0);
   for (int i = 0; i < count_; ++i)
-    declare_input(indexed_name("u", i + 1), n_, "", true,
-                  divide_[static_cast<size_t>(i)] != 0.0 ? "divisor" : "factor");
-  declare_output("y", n_, "", true, "element-wise product/quotient of the inputs");
-  declare_param("divide", divide_.data(), count_, "1", false, "1 where the input divides");
+    u_.push_back(declare_input(indexed_name("u", i + 1), n_, "", true,
+                               divide_[static_cast<size_t>(i)] != 0.0 ? "divisor" : "factor"));
+  y_ = declare_output("y", n_, "", true, "element-wise product/quotient of the inputs");
+  declare_param("divide", divide_, "1", false, "1 where the input divides");
 }
 
-void ProductBlock::calc_direct_outputs(const StepContext&) {
-  double* y = out(0);
-  const double* u0 = in(0);
+void ProductBlock::calc_direct_outputs(const BlockContext& c) const {
+  double* y = c.out(y_);
+  const double* u0 = c.in(u_[0]);
   for (int i = 0; i < n_; ++i) y[i] = u0[i];
   for (int k = 1; k < count_; ++k) {
-    const double* u = in(k);
+    const double* u = c.in(u_[static_cast<size_t>(k)]);
     if (divide_[static_cast<size_t>(k)] != 0.0)
       for (int i = 0; i < n_; ++i) y[i] /= u[i];
     else

@@ -24,11 +24,13 @@ class ProductBlock final : public Block {
  public:
   // divide[i]: input i divides instead of multiplies (divide[0] must be false).
   ProductBlock(std::string name, std::vector<double> divide, int size);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  std::vector<double> divide_;
+  std::vector<double> divide_;  // fixed at load
   int n_, count_;
+  std::vector<InputPort> u_;
+  OutputPort y_;
 };
 
 BlockType product_block_type();

@@ -40,17 +40,18 @@ class RateLimitBlock final : public Block {
   RateLimitBlock(std::string name, double rising, double falling, std::vector<double> initial,
                  const std::string& unit);
   void prepare(double base_dt_s) override;
-  void initialize(double* x, double* xd) const override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_update(const StepContext& c, double* xd_next) const override;
-  void on_param_changed(int param_index) override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_update(const BlockContext& c, double* xd_next) const override;
+  void on_params_changed(const BlockContext& c) const override;
 
  private:
-  double rising_, falling_;
-  std::vector<double> initial_;
   int n_;
+  InputPort u_;
+  OutputPort y_;
+  Param rising_, falling_, initial_;
+  CacheSlot step_;              // largest change per sample: up, down
   double h_ = 0;                // sample period
-  double up_ = 0, down_ = 0;    // largest change per sample
 };
 
 BlockType rate_limit_block_type();

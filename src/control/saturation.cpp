@@ -6,22 +6,22 @@ namespace pheagle {
 
 SaturationBlock::SaturationBlock(std::string name, std::vector<double> lower,
                                  std::vector<double> upper, const std::string& unit)
-    : Block("saturation", std::move(name)), lower_(std::move(lower)), upper_(std::move(upper)),
-      n_(static_cast<int>(lower_.size())) {
-  PHEAGLE_ASSERT(n_ >= 1 && upper_.size() == lower_.size());
-  declare_input("u", n_, unit, true, "input");
-  declare_output("y", n_, unit, true, "u clamped to [min, max]");
-  declare_param("min", lower_.data(), n_, unit, true, "lower limit");
-  declare_param("max", upper_.data(), n_, unit, true, "upper limit");
+    : Block("saturation", std::move(name)), n_(static_cast<int>(lower.size())) {
+  PHEAGLE_ASSERT(n_ >= 1 && upper.size() == lower.size());
+  u_ = declare_input("u", n_, unit, true, "input");
+  y_ = declare_output("y", n_, unit, true, "u clamped to [min, max]");
+  lower_ = declare_param("min", std::move(lower), unit, true, "lower limit");
+  upper_ = declare_param("max", std::move(upper), unit, true, "upper limit");
 }
 
 // A live change that crosses the limits (min > max) makes y = max: min() is
 // applied last, so the output is still bounded by the upper limit.
-void SaturationBlock::calc_direct_outputs(const StepContext&) {
-  const double* u = in(0);
-  double* y = out(0);
-  for (int i = 0; i < n_; ++i) y[i] = saturate(u[i], lower_[static_cast<size_t>(i)],
-                                               upper_[static_cast<size_t>(i)]);
+void SaturationBlock::calc_direct_outputs(const BlockContext& c) const {
+  const double* u = c.in(u_);
+  double* y = c.out(y_);
+  const double* lo = c.params(lower_);
+  const double* hi = c.params(upper_);
+  for (int i = 0; i < n_; ++i) y[i] = saturate(u[i], lo[i], hi[i]);
 }
 
 BlockType saturation_block_type() {

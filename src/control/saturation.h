@@ -26,11 +26,13 @@ class SaturationBlock final : public Block {
  public:
   SaturationBlock(std::string name, std::vector<double> lower, std::vector<double> upper,
                   const std::string& unit);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  std::vector<double> lower_, upper_;
   int n_;
+  InputPort u_;
+  OutputPort y_;
+  Param lower_, upper_;
 };
 
 BlockType saturation_block_type();

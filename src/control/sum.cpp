@@ -9,27 +9,27 @@ SumBlock::SumBlock(std::string name, std::vector<double> signs, int size, const 
       count_(static_cast<int>(signs_.size())) {
   PHEAGLE_ASSERT(count_ >= 1 && n_ >= 1);
   for (int i = 0; i < count_; ++i)
-    declare_input(indexed_name("u", i + 1), n_, unit, true,
-                  signs_[static_cast<size_t>(i)] > 0 ? "added" : "subtracted");
-  declare_output("y", n_, unit, true, "signed sum of the inputs");
-  declare_param("signs", signs_.data(), count_, "1", false, "+1 or -1 per input");
+    u_.push_back(declare_input(indexed_name("u", i + 1), n_, unit, true,
+                               signs_[static_cast<size_t>(i)] > 0 ? "added" : "subtracted"));
+  y_ = declare_output("y", n_, unit, true, "signed sum of the inputs");
+  declare_param("signs", signs_, "1", false, "+1 or -1 per input");
 }
 
-void SumBlock::calc_direct_outputs(const StepContext&) {
-  double* y = out(0);
+void SumBlock::calc_direct_outputs(const BlockContext& c) const {
+  double* y = c.out(y_);
   // The common junction (two scalars, e.g. reference minus feedback) without
   // the loops: sums are the most numerous blocks in a control law.
   if (n_ == 1 && count_ == 2) {
-    y[0] = signs_[0] * in(0)[0] + signs_[1] * in(1)[0];
+    y[0] = signs_[0] * c.in(u_[0])[0] + signs_[1] * c.in(u_[1])[0];
     return;
   }
   {
-    const double* u = in(0);
+    const double* u = c.in(u_[0]);
     const double s = signs_[0];
     for (int i = 0; i < n_; ++i) y[i] = s * u[i];
   }
   for (int k = 1; k < count_; ++k) {
-    const double* u = in(k);
+    const double* u = c.in(u_[static_cast<size_t>(k)]);
     const double s = signs_[static_cast<size_t>(k)];
     for (int i = 0; i < n_; ++i) y[i] += s * u[i];
   }

@@ -20,11 +20,13 @@ namespace pheagle {
 class SumBlock final : public Block {
  public:
   SumBlock(std::string name, std::vector<double> signs, int size, const std::string& unit);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  std::vector<double> signs_;
+  std::vector<double> signs_;  // fixed at load
   int n_, count_;
+  std::vector<InputPort> u_;
+  OutputPort y_;
 };
 
 BlockType sum_block_type();

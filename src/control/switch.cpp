@@ -7,17 +7,17 @@
 namespace pheagle {
 
 SwitchBlock::SwitchBlock(std::string name, double threshold, int size, const std::string& unit)
-    : Block("switch", std::move(name)), threshold_(threshold), n_(size) {
-  declare_input("u1", n_, unit, true, "passed when control >= threshold");
-  declare_input("u2", n_, unit, true, "passed when control < threshold");
-  declare_input("control", 1, "", true, "selects u1 (>= threshold) or u2");
-  declare_output("y", n_, unit, true, "the selected input");
-  declare_param("threshold", &threshold_, 1, "", true, "control level that selects u1");
+    : Block("switch", std::move(name)), n_(size) {
+  u1_ = declare_input("u1", n_, unit, true, "passed when control >= threshold");
+  u2_ = declare_input("u2", n_, unit, true, "passed when control < threshold");
+  control_ = declare_input("control", 1, "", true, "selects u1 (>= threshold) or u2");
+  y_ = declare_output("y", n_, unit, true, "the selected input");
+  threshold_ = declare_param("threshold", threshold, "", true, "control level that selects u1");
 }
 
-void SwitchBlock::calc_direct_outputs(const StepContext&) {
-  const double* u = in(in(2)[0] >= threshold_ ? 0 : 1);
-  std::copy(u, u + n_, out(0));
+void SwitchBlock::calc_direct_outputs(const BlockContext& c) const {
+  const double* u = c.in(c.in(control_)[0] >= c.param(threshold_) ? u1_ : u2_);
+  std::copy(u, u + n_, c.out(y_));
 }
 
 BlockType switch_block_type() {

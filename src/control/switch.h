@@ -21,11 +21,13 @@ namespace pheagle {
 class SwitchBlock final : public Block {
  public:
   SwitchBlock(std::string name, double threshold, int size, const std::string& unit);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  double threshold_;
   int n_;
+  InputPort u1_, u2_, control_;
+  OutputPort y_;
+  Param threshold_;
 };
 
 BlockType switch_block_type();

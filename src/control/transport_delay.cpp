@@ -31,48 +31,51 @@ int samples_for(double max_delay_s, double sample_s) {
 TransportDelayBlock::TransportDelayBlock(std::string name, double delay_s, double max_delay_s,
                                          std::vector<double> initial, double dt_s,
                                          const std::string& unit)
-    : Block("transport_delay", std::move(name)), delay_s_(delay_s), max_delay_s_(max_delay_s),
-      initial_(std::move(initial)), n_(static_cast<int>(initial_.size())) {
+    : Block("transport_delay", std::move(name)), max_delay_s_(max_delay_s),
+      n_(static_cast<int>(initial.size())) {
   PHEAGLE_ASSERT(n_ >= 1 && dt_s > 0 && delay_s >= 0 && max_delay_s >= delay_s);
   samples_ = samples_for(max_delay_s_, dt_s);
-  feedthrough_ = split_delay(delay_s_, dt_s).whole == 0;
-  declare_input("u", n_, unit, feedthrough_, "signal to delay");
-  declare_output("y", n_, unit, feedthrough_, "u delayed by delay_s");
+  feedthrough_ = split_delay(delay_s, dt_s).whole == 0;
+  u_ = declare_input("u", n_, unit, feedthrough_, "signal to delay");
+  y_ = declare_output("y", n_, unit, feedthrough_, "u delayed by delay_s");
   for (int j = 0; j < samples_; ++j)
     for (int i = 0; i < n_; ++i)
       declare_discrete_state(element_name(indexed_name("u_past[", j, "]"), i, n_),
                              unit);
-  declare_param("delay_s", &delay_s_, 1, "s", true, "the delay T");
-  declare_param("max_delay_s", &max_delay_s_, 1, "s", false, "longest delay the buffer holds");
-  declare_param("initial", initial_.data(), n_, unit, false, "output until the delay has elapsed");
+  delay_ = declare_param("delay_s", delay_s, "s", true, "the delay T");
+  declare_param("max_delay_s", max_delay_s_, "s", false, "longest delay the buffer holds");
+  initial_ = declare_param("initial", std::move(initial), unit, false, "output until the delay has elapsed");
+  tap_ = declare_cache(2);
 }
 
 void TransportDelayBlock::prepare(double base_dt_s) {
   h_ = base_dt_s * update_every();
   // The buffer was sized for the loader's dt; a smaller base step would need more samples.
   PHEAGLE_ASSERT(samples_for(max_delay_s_, h_) <= samples_);
-  on_param_changed(-1);
 }
 
 // Clamped, not rejected: a hook cannot throw, and the instructor's slider
 // should stop at the ends. The clamped value is written back so a read of the
 // parameter shows the delay actually flown.
-void TransportDelayBlock::on_param_changed(int) {
+void TransportDelayBlock::on_params_changed(const BlockContext& c) const {
   const double lowest = feedthrough_ ? 0.0 : h_;
-  delay_s_ = std::clamp(delay_s_, lowest, max_delay_s_);
-  tap_ = split_delay(delay_s_, h_);
-  if (!feedthrough_ && tap_.whole == 0) tap_ = DelayTap{1, 0.0};  // rounding at h
+  double* delay = c.param_data(delay_);
+  *delay = std::clamp(*delay, lowest, max_delay_s_);
+  DelayTap tap = split_delay(*delay, h_);
+  if (!feedthrough_ && tap.whole == 0) tap = DelayTap{1, 0.0};  // rounding at h
+  c.cache(tap_)[0] = tap.whole;
+  c.cache(tap_)[1] = tap.fraction;
 }
 
-void TransportDelayBlock::initialize(double*, double* xd) const {
-  for (int j = 0; j < samples_; ++j) std::copy(initial_.begin(), initial_.end(), xd + j * n_);
+void TransportDelayBlock::initialize(const BlockContext& c, double*, double* xd) const {
+  for (int j = 0; j < samples_; ++j) std::copy(c.params(initial_), c.params(initial_) + n_, xd + j * n_);
 }
 
 // Sample s back (s = 0: the current input `now`, s >= 1: past[s - 1]).
-void TransportDelayBlock::compute(const double* now, const double* past) {
-  double* y = out(0);
-  const int m = tap_.whole;
-  const double f = tap_.fraction;
+void TransportDelayBlock::compute(const BlockContext& c, const double* now, const double* past) const {
+  double* y = c.out(y_);
+  const int m = static_cast<int>(c.cache(tap_)[0]);
+  const double f = c.cache(tap_)[1];
   const double* a = m == 0 ? now : past + (m - 1) * n_;
   if (f == 0.0) {
     std::copy(a, a + n_, y);
@@ -82,18 +85,18 @@ void TransportDelayBlock::compute(const double* now, const double* past) {
   for (int i = 0; i < n_; ++i) y[i] = (1.0 - f) * a[i] + f * b[i];
 }
 
-void TransportDelayBlock::calc_state_outputs(const StepContext& c) {
-  if (!feedthrough_) compute(nullptr, c.xd);
+void TransportDelayBlock::calc_state_outputs(const BlockContext& c) const {
+  if (!feedthrough_) compute(c, nullptr, c.xd());
 }
 
-void TransportDelayBlock::calc_direct_outputs(const StepContext& c) {
-  if (feedthrough_) compute(in(0), c.xd);
+void TransportDelayBlock::calc_direct_outputs(const BlockContext& c) const {
+  if (feedthrough_) compute(c, c.in(u_), c.xd());
 }
 
-void TransportDelayBlock::calc_update(const StepContext& c, double* xd_next) const {
-  const double* u = in(0);
+void TransportDelayBlock::calc_update(const BlockContext& c, double* xd_next) const {
+  const double* u = c.in(u_);
   std::copy(u, u + n_, xd_next);
-  std::copy(c.xd, c.xd + (samples_ - 1) * n_, xd_next + n_);
+  std::copy(c.xd(), c.xd() + (samples_ - 1) * n_, xd_next + n_);
 }
 
 BlockType transport_delay_block_type() {

@@ -58,25 +58,27 @@ class TransportDelayBlock final : public Block {
   TransportDelayBlock(std::string name, double delay_s, double max_delay_s,
                       std::vector<double> initial, double dt_s, const std::string& unit);
   void prepare(double base_dt_s) override;
-  void initialize(double* x, double* xd) const override;
-  void calc_state_outputs(const StepContext& c) override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_update(const StepContext& c, double* xd_next) const override;
-  void on_param_changed(int param_index) override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_state_outputs(const BlockContext& c) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_update(const BlockContext& c, double* xd_next) const override;
+  void on_params_changed(const BlockContext& c) const override;
 
   bool feedthrough() const { return feedthrough_; }
   int buffer_samples() const { return samples_; }
 
  private:
-  void compute(const double* now, const double* past);
+  void compute(const BlockContext& c, const double* now, const double* past) const;
 
-  double delay_s_, max_delay_s_;
-  std::vector<double> initial_;
+  double max_delay_s_;
   int n_;
   int samples_;        // K: samples held per element
   bool feedthrough_;
   double h_ = 0;       // sample period
-  DelayTap tap_;
+  InputPort u_;
+  OutputPort y_;
+  Param delay_, initial_;
+  CacheSlot tap_;      // the delay in samples: whole, fraction
 };
 
 BlockType transport_delay_block_type();

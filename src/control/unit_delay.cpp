@@ -8,26 +8,25 @@ namespace pheagle {
 
 UnitDelayBlock::UnitDelayBlock(std::string name, std::vector<double> initial,
                                const std::string& unit)
-    : Block("unit_delay", std::move(name)), initial_(std::move(initial)),
-      n_(static_cast<int>(initial_.size())) {
+    : Block("unit_delay", std::move(name)), n_(static_cast<int>(initial.size())) {
   PHEAGLE_ASSERT(n_ >= 1);
-  declare_input("u", n_, unit, false, "input, sampled at each update");
-  declare_output("y", n_, unit, false, "the input one sample ago");
+  u_ = declare_input("u", n_, unit, false, "input, sampled at each update");
+  y_ = declare_output("y", n_, unit, false, "the input one sample ago");
   for (int i = 0; i < n_; ++i)
     declare_discrete_state(element_name("x", i, n_), unit);
-  declare_param("initial", initial_.data(), n_, unit, false, "output during the first sample");
+  initial_ = declare_param("initial", std::move(initial), unit, false, "output during the first sample");
 }
 
-void UnitDelayBlock::initialize(double*, double* xd) const {
-  std::copy(initial_.begin(), initial_.end(), xd);
+void UnitDelayBlock::initialize(const BlockContext& c, double*, double* xd) const {
+  std::copy(c.params(initial_), c.params(initial_) + n_, xd);
 }
 
-void UnitDelayBlock::calc_state_outputs(const StepContext& c) {
-  std::copy(c.xd, c.xd + n_, out(0));
+void UnitDelayBlock::calc_state_outputs(const BlockContext& c) const {
+  std::copy(c.xd(), c.xd() + n_, c.out(y_));
 }
 
-void UnitDelayBlock::calc_update(const StepContext&, double* xd_next) const {
-  const double* u = in(0);
+void UnitDelayBlock::calc_update(const BlockContext& c, double* xd_next) const {
+  const double* u = c.in(u_);
   std::copy(u, u + n_, xd_next);
 }
 

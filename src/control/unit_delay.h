@@ -22,13 +22,15 @@ namespace pheagle {
 class UnitDelayBlock final : public Block {
  public:
   UnitDelayBlock(std::string name, std::vector<double> initial, const std::string& unit);
-  void initialize(double* x, double* xd) const override;
-  void calc_state_outputs(const StepContext& c) override;
-  void calc_update(const StepContext& c, double* xd_next) const override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_state_outputs(const BlockContext& c) const override;
+  void calc_update(const BlockContext& c, double* xd_next) const override;
 
  private:
-  std::vector<double> initial_;
   int n_;
+  InputPort u_;
+  OutputPort y_;
+  Param initial_;
 };
 
 BlockType unit_delay_block_type();

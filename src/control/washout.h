@@ -22,16 +22,17 @@ class WashoutBlock final : public Block {
  public:
   WashoutBlock(std::string name, double tau_s, std::vector<double> initial, const std::string& unit);
   void prepare(double base_dt_s) override;
-  void initialize(double* x, double* xd) const override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_derivatives(const StepContext& c, double* xdot) const override;
-  void on_param_changed(int param_index) override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_derivatives(const BlockContext& c, double* xdot) const override;
+  void on_params_changed(const BlockContext& c) const override;
 
  private:
-  double tau_s_;
-  std::vector<double> initial_;
   int n_;
-  double inv_tau_ = 1;
+  InputPort u_;
+  OutputPort y_;
+  Param tau_, initial_;
+  CacheSlot inv_tau_;
   double tau_floor_s_ = 1e-9;  // half the base step once prepared
 };
 

@@ -1,5 +1,6 @@
 #include "fdm/actuator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -47,26 +48,46 @@ Actuator::Actuator(std::string name, ActuatorParams p, const std::string& unit)
   pos_ = declare_output("pos", 1, unit, false, "actuator position, within [min, max]");
   rate_ = declare_output("rate", 1, runit, true, "actuator rate, within +-rate_max");
   declare_continuous_state("pos", unit);
-  declare_param("tau_s", &p_.tau_s, 1, "s", false, "first-order time constant");
-  declare_param("min", &p_.min, 1, unit, true, "lower position limit");
-  declare_param("max", &p_.max, 1, unit, true, "upper position limit");
-  declare_param("rate_max", &p_.rate_max, 1, runit, true, "rate limit (magnitude)");
-  declare_param("x0", &p_.x0, 1, unit, false, "initial position");
+  declare_param("tau_s", p_.tau_s, "s", false, "first-order time constant");
+  min_ = declare_param("min", p_.min, unit, true, "lower position limit (within the travel at load)");
+  max_ = declare_param("max", p_.max, unit, true, "upper position limit (within the travel at load)");
+  rate_max_ = declare_param("rate_max", p_.rate_max, runit, true, "rate limit (magnitude)");
+  declare_param("x0", p_.x0, unit, false, "initial position");
 }
 
-void Actuator::initialize(double* x, double* xd) const {
+ActuatorParams Actuator::live(const BlockContext& c) const {
+  ActuatorParams p = p_;
+  p.min = c.param(min_);
+  p.max = c.param(max_);
+  p.rate_max = c.param(rate_max_);
+  return p;
+}
+
+void Actuator::on_params_changed(const BlockContext& c) const {
+  // project_state has no context, so it keeps the state within the travel
+  // at load; a live limit beyond that travel could not be flown: clamp it.
+  for (Param lim : {min_, max_}) {
+    double* v = c.param_data(lim);
+    *v = std::clamp(*v, p_.min, p_.max);
+  }
+}
+
+void Actuator::initialize(const BlockContext&, double* x, double* xd) const {
   (void)xd;
   x[0] = p_.x0;
 }
 
-void Actuator::calc_state_outputs(const StepContext& c) { out(pos_)[0] = actuator_clamp(p_, c.x[0]); }
-
-void Actuator::calc_direct_outputs(const StepContext& c) {
-  out(rate_)[0] = actuator_rate(p_, in(cmd_)[0], actuator_clamp(p_, c.x[0]));
+void Actuator::calc_state_outputs(const BlockContext& c) const {
+  c.out(pos_)[0] = actuator_clamp(live(c), c.x()[0]);
 }
 
-void Actuator::calc_derivatives(const StepContext& c, double* xdot) const {
-  xdot[0] = actuator_rate(p_, in(cmd_)[0], c.x[0]);
+void Actuator::calc_direct_outputs(const BlockContext& c) const {
+  const ActuatorParams p = live(c);
+  c.out(rate_)[0] = actuator_rate(p, c.in(cmd_)[0], actuator_clamp(p, c.x()[0]));
+}
+
+void Actuator::calc_derivatives(const BlockContext& c, double* xdot) const {
+  xdot[0] = actuator_rate(live(c), c.in(cmd_)[0], c.x()[0]);
 }
 
 void Actuator::project_state(double* x) const { x[0] = actuator_clamp(p_, x[0]); }

@@ -7,7 +7,8 @@
 //            rate  (size 1, unit `unit`/s, direct)     actuator rate
 //   State:   pos (continuous)
 //   Params:  tau_s (time constant, s), min / max (position limits, `unit`,
-//            tunable), rate_max (rate limit, `unit`/s, tunable), x0.
+//            tunable within the travel given at load: a live value outside
+//            it is clamped to it), rate_max (rate limit, `unit`/s, tunable), x0.
 //   Equations:
 //     rate = sat_rate((cmd - pos) / tau)        |rate| <= rate_max
 //     rate = 0 when pos >= max and rate > 0, or pos <= min and rate < 0
@@ -15,8 +16,9 @@
 //   How the limits live inside a fixed-step solver: the rate limit is a
 //   saturation of the derivative, so every solver stage sees a bounded slope
 //   and a rate-limited ramp is integrated exactly. The position limit is a
-//   projection: after each step the state is clamped to [min, max]
-//   (project_state), and while the state sits on a limit its derivative
+//   projection: after each step the state is clamped to [min, max] at load
+//   (project_state, which sees no context), and while the state sits on a
+//   limit (the live one) its derivative
 //   pointing outward is zeroed, so a solver stage that overshoots sees no
 //   further push and the output (also clamped) never leaves the limits. No
 //   integrator windup: as soon as cmd comes back inside, the rate points
@@ -53,17 +55,24 @@ class Actuator final : public Block {
   // tau_s > 0, min <= x0 <= max, rate_max > 0 (asserted; the factory checks).
   Actuator(std::string name, ActuatorParams p, const std::string& unit);
 
+  // The parameters as loaded (the live limits are in each context).
   const ActuatorParams& params() const { return p_; }
 
-  void initialize(double* x, double* xd) const override;
-  void calc_state_outputs(const StepContext& c) override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_derivatives(const StepContext& c, double* xdot) const override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_state_outputs(const BlockContext& c) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_derivatives(const BlockContext& c, double* xdot) const override;
   void project_state(double* x) const override;
+  void on_params_changed(const BlockContext& c) const override;
 
  private:
-  ActuatorParams p_;
-  int cmd_ = -1, pos_ = -1, rate_ = -1;
+  // The limits flown in this context, with the fixed tau_s and x0.
+  ActuatorParams live(const BlockContext& c) const;
+
+  ActuatorParams p_;  // at load: tau_s and x0 are fixed, min / max bound the travel
+  InputPort cmd_;
+  OutputPort pos_, rate_;
+  Param min_, max_, rate_max_;
 };
 
 BlockType actuator_block_type();

@@ -9,18 +9,15 @@ namespace pheagle {
 
 AtmosphereBlock::AtmosphereBlock(std::string name, double sea_level_temperature_K,
                                  double sea_level_pressure_Pa)
-    : Block("atmosphere", std::move(name)),
-      t_sl_K_(sea_level_temperature_K),
-      p_sl_Pa_(sea_level_pressure_Pa),
-      atm_(sea_level_temperature_K, sea_level_pressure_Pa) {
+    : Block("atmosphere", std::move(name)), atm_(sea_level_temperature_K, sea_level_pressure_Pa) {
   alt_ = declare_input("alt_ft", 1, "ft", true, "geometric altitude");
   t_ = declare_output("temperature_K", 1, "K", true, "kinetic temperature");
   p_ = declare_output("pressure_psf", 1, "psf", true, "static pressure");
   rho_ = declare_output("density_slugft3", 1, "slug/ft^3", true, "air density");
   a_ = declare_output("sound_speed_fps", 1, "ft/s", true, "speed of sound");
-  declare_param("sea_level_temperature_K", &t_sl_K_, 1, "K", false,
+  declare_param("sea_level_temperature_K", sea_level_temperature_K, "K", false,
                 "sea-level temperature; the whole profile shifts by T_sl - 288.15 K");
-  declare_param("sea_level_pressure_Pa", &p_sl_Pa_, 1, "Pa", false,
+  declare_param("sea_level_pressure_Pa", sea_level_pressure_Pa, "Pa", false,
                 "sea-level pressure (after density matching, when asked for)");
 }
 
@@ -30,12 +27,12 @@ AtmosphereSampleEnglish atmosphere_at_ft(const Us76Atmosphere& atm, double alt_f
           s.sound_speed_mps / 0.3048};
 }
 
-void AtmosphereBlock::calc_direct_outputs(const StepContext&) {
-  const AtmosphereSampleEnglish s = atmosphere_at_ft(atm_, in(alt_)[0]);
-  out(t_)[0] = s.temperature_K;
-  out(p_)[0] = s.pressure_psf;
-  out(rho_)[0] = s.density_slugft3;
-  out(a_)[0] = s.sound_speed_fps;
+void AtmosphereBlock::calc_direct_outputs(const BlockContext& c) const {
+  const AtmosphereSampleEnglish s = atmosphere_at_ft(atm_, c.in(alt_)[0]);
+  c.out(t_)[0] = s.temperature_K;
+  c.out(p_)[0] = s.pressure_psf;
+  c.out(rho_)[0] = s.density_slugft3;
+  c.out(a_)[0] = s.sound_speed_fps;
 }
 
 namespace {

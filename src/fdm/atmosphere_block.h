@@ -37,12 +37,13 @@ class AtmosphereBlock final : public Block {
 
   const Us76Atmosphere& model() const { return atm_; }
 
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  double t_sl_K_, p_sl_Pa_;
+  // Fixed at load (declared as non-tunable parameters for documentation).
   Us76Atmosphere atm_;
-  int alt_ = -1, t_ = -1, p_ = -1, rho_ = -1, a_ = -1;
+  InputPort alt_;
+  OutputPort t_, p_, rho_, a_;
 };
 
 // English-unit sample at a geometric altitude in ft (for trim, tests, tools).

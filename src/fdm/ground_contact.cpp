@@ -54,48 +54,70 @@ GroundContactBlock::GroundContactBlock(std::string name, GroundContactParams par
   declare_discrete_state("crashed", "1");
   for (int i = 0; i < n; ++i) declare_discrete_state("brake_deflection_" + std::to_string(i) + "_ft", "ft");
 
-  declare_param("points_body_ft", p_.points_body_ft.data(), 3 * n, "ft", false,
+  set_meaning(P.crashed, OutputMeaning::crashed_flag);
+
+  Params& Q = param_;
+  declare_param("points_body_ft", p_.points_body_ft, "ft", false,
                 "contact points x y z from the cg, body axes (x fwd, y right, z down)");
-  declare_param("spring_lbf_per_ft", p_.spring_lbf_per_ft.data(), n, "lbf/ft", true, "spring rate per point");
-  declare_param("damping_lbf_per_fps", p_.damping_lbf_per_fps.data(), n, "lbf/(ft/s)", true,
-                "damping per point (acts in compression and extension; the force never pulls)");
-  declare_param("braked", p_.braked.data(), n, "1", true, "1 where the wheel brake acts");
-  declare_param("steerable", p_.steerable.data(), n, "1", true, "1 where the rudder steers the wheel");
-  declare_param("rolling_mu", p_.rolling_mu.data(), n, "1", true, "rolling friction coefficient");
-  declare_param("side_mu", p_.side_mu.data(), n, "1", true, "side (cornering) friction limit");
-  declare_param("ground_alt_ft", &p_.ground_alt_ft, 1, "ft", true, "altitude of the flat ground (the runway)");
-  declare_param("brake_mu", &p_.brake_mu, 1, "1", true, "friction added at full brake");
-  declare_param("slip_speed_fps", &p_.slip_speed_fps, 1, "ft/s", true,
-                "slip speed below which friction is linear in speed");
-  declare_param("side_slip_angle", &p_.side_slip_angle_rad, 1, "rad", true,
-                "tire slip angle at which the side force reaches side_mu N");
-  declare_param("steering_deg_per_rad", &p_.steering_deg_per_rad, 1, "deg/rad", true,
-                "steer angle per rad of rudder (+ rudder steers left)");
-  declare_param("max_steer_deg", &p_.max_steer_deg, 1, "deg", true, "steering limit");
-  declare_param("crash_depth_ft", &p_.crash_depth_ft, 1, "ft", true,
-                "a point deeper than this below the ground is a crash");
-  declare_param("brake_stiffness_lbf_per_ft", &p_.brake_stiffness_lbf_per_ft, 1, "lbf/ft", true,
-                "fore-aft stiffness of a held braked tire");
-  on_param_changed(0);
+  Q.spring = declare_param("spring_lbf_per_ft", p_.spring_lbf_per_ft, "lbf/ft", true, "spring rate per point");
+  Q.damping = declare_param("damping_lbf_per_fps", p_.damping_lbf_per_fps, "lbf/(ft/s)", true,
+                            "damping per point (acts in compression and extension; the force never pulls)");
+  Q.braked = declare_param("braked", p_.braked, "1", true, "1 where the wheel brake acts");
+  Q.steerable = declare_param("steerable", p_.steerable, "1", true, "1 where the rudder steers the wheel");
+  Q.rolling_mu = declare_param("rolling_mu", p_.rolling_mu, "1", true, "rolling friction coefficient");
+  Q.side_mu = declare_param("side_mu", p_.side_mu, "1", true, "side (cornering) friction limit");
+  Q.ground_alt = declare_param("ground_alt_ft", p_.ground_alt_ft, "ft", true,
+                               "altitude of the flat ground (the runway)");
+  Q.brake_mu = declare_param("brake_mu", p_.brake_mu, "1", true, "friction added at full brake");
+  Q.slip_speed = declare_param("slip_speed_fps", p_.slip_speed_fps, "ft/s", true,
+                               "slip speed below which friction is linear in speed");
+  Q.side_slip_angle = declare_param("side_slip_angle", p_.side_slip_angle_rad, "rad", true,
+                                    "tire slip angle at which the side force reaches side_mu N");
+  Q.steering = declare_param("steering_deg_per_rad", p_.steering_deg_per_rad, "deg/rad", true,
+                             "steer angle per rad of rudder (+ rudder steers left)");
+  Q.max_steer = declare_param("max_steer_deg", p_.max_steer_deg, "deg", true, "steering limit");
+  Q.crash_depth = declare_param("crash_depth_ft", p_.crash_depth_ft, "ft", true,
+                                "a point deeper than this below the ground is a crash");
+  Q.brake_stiffness = declare_param("brake_stiffness_lbf_per_ft", p_.brake_stiffness_lbf_per_ft, "lbf/ft", true,
+                                    "fore-aft stiffness of a held braked tire");
+  derived_ = declare_cache(1);
 }
 
-void GroundContactBlock::on_param_changed(int) { tan_side_slip_ = std::tan(p_.side_slip_angle_rad); }
+void GroundContactBlock::on_params_changed(const BlockContext& c) const {
+  c.cache(derived_)[0] = std::tan(c.param(param_.side_slip_angle));
+}
 
-void GroundContactBlock::calc_direct_outputs(const StepContext& c) {
+void GroundContactBlock::calc_direct_outputs(const BlockContext& c) const {
   const Ports& P = port_;
-  const double* qin = in(P.quat);
+  const Params& Q = param_;
+  const double* qin = c.in(P.quat);
   Quaternion4 quat(qin[0], qin[1], qin[2], qin[3]);
   const double qn = quat.norm();
   if (qn > 0) quat /= qn;
   const Eigen::Matrix3d cbn = body_from_ned(quat);  // v_body = cbn v_ned
-  const Eigen::Vector3d vel(in(P.u)[0], in(P.v)[0], in(P.w)[0]);
-  const Eigen::Vector3d omega(in(P.p)[0], in(P.q)[0], in(P.r)[0]);
-  const double down_cg = -in(P.alt)[0];
-  const double brake = std::clamp(in(P.brake)[0], 0.0, 1.0);
-  const double steer_limit = p_.max_steer_deg * kRadPerDeg;
+  const Eigen::Vector3d vel(c.in(P.u)[0], c.in(P.v)[0], c.in(P.w)[0]);
+  const Eigen::Vector3d omega(c.in(P.p)[0], c.in(P.q)[0], c.in(P.r)[0]);
+  const double down_cg = -c.in(P.alt)[0];
+  const double brake = std::clamp(c.in(P.brake)[0], 0.0, 1.0);
+  const double steer_limit = c.param(Q.max_steer) * kRadPerDeg;
   const double steer =
-      std::clamp(-p_.steering_deg_per_rad * kRadPerDeg * in(P.rudder)[0], -steer_limit, steer_limit);
+      std::clamp(-c.param(Q.steering) * kRadPerDeg * c.in(P.rudder)[0], -steer_limit, steer_limit);
   const double cs = std::cos(steer), ss = std::sin(steer);
+  const double* spring = c.params(Q.spring);
+  const double* damping = c.params(Q.damping);
+  const double* braked = c.params(Q.braked);
+  const double* steerable = c.params(Q.steerable);
+  const double* rolling_mu = c.params(Q.rolling_mu);
+  const double* side_mu = c.params(Q.side_mu);
+  const double ground_alt = c.param(Q.ground_alt), brake_mu = c.param(Q.brake_mu);
+  const double slip_speed = c.param(Q.slip_speed), crash_depth = c.param(Q.crash_depth);
+  const double brake_stiffness = c.param(Q.brake_stiffness);
+  const double tan_side_slip = c.cache(derived_)[0];
+  double* compression = c.out(P.compression);
+  double* normal_out = c.out(P.normal);
+  double* roll_speed = c.out(P.roll_speed);
+  double* hold_out = c.out(P.hold);
+  const double* xd = c.xd();
 
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
   double wow = 0;
@@ -106,21 +128,21 @@ void GroundContactBlock::calc_direct_outputs(const StepContext& c) {
     const Eigen::Vector3d r(p_.points_body_ft[3 * ui], p_.points_body_ft[3 * ui + 1],
                             p_.points_body_ft[3 * ui + 2]);
     const Eigen::Vector3d r_ned = cbn.transpose() * r;
-    const double depth = down_cg + r_ned[2] + p_.ground_alt_ft;
-    out(P.compression)[i] = depth > 0 ? depth : 0.0;
-    out(P.normal)[i] = 0;
-    out(P.roll_speed)[i] = 0;
-    out(P.hold)[i] = 0;
-    if (depth > p_.crash_depth_ft) crashed = true;
+    const double depth = down_cg + r_ned[2] + ground_alt;
+    compression[i] = depth > 0 ? depth : 0.0;
+    normal_out[i] = 0;
+    roll_speed[i] = 0;
+    hold_out[i] = 0;
+    if (depth > crash_depth) crashed = true;
     if (depth <= 0) continue;
     on_ground = true;
     const Eigen::Vector3d vp = cbn.transpose() * (vel + omega.cross(r));
-    const double normal = std::max(0.0, p_.spring_lbf_per_ft[ui] * depth + p_.damping_lbf_per_fps[ui] * vp[2]);
-    out(P.normal)[i] = normal;
+    const double normal = std::max(0.0, spring[i] * depth + damping[i] * vp[2]);
+    normal_out[i] = normal;
     wow += normal;
 
     // The wheel's rolling direction on the ground plane.
-    const bool steers = p_.steerable[ui] != 0;
+    const bool steers = steerable[i] != 0;
     const Eigen::Vector3d heading_body(steers ? cs : 1.0, steers ? ss : 0.0, 0.0);
     const Eigen::Vector3d h_ned = cbn.transpose() * heading_body;
     double ex = h_ned[0], ey = h_ned[1];
@@ -134,18 +156,18 @@ void GroundContactBlock::calc_direct_outputs(const StepContext& c) {
     }
     const double v_roll = vp[0] * ex + vp[1] * ey;
     const double v_side = -vp[0] * ey + vp[1] * ex;  // e_side = (-ey, ex): right of e_roll
-    const double mu_roll = p_.rolling_mu[ui] + (p_.braked[ui] != 0 ? p_.brake_mu * brake : 0.0);
-    double f_roll = -mu_roll * normal * sat(v_roll / p_.slip_speed_fps);
-    out(P.roll_speed)[i] = v_roll;
-    if (p_.braked[ui] != 0 && brake > 0) {  // a held brake: the tire deflects instead of creeping
+    const double mu_roll = rolling_mu[i] + (braked[i] != 0 ? brake_mu * brake : 0.0);
+    double f_roll = -mu_roll * normal * sat(v_roll / slip_speed);
+    roll_speed[i] = v_roll;
+    if (braked[i] != 0 && brake > 0) {  // a held brake: the tire deflects instead of creeping
       const double hold = mu_roll * normal;
-      out(P.hold)[i] = hold;
-      const double d = c.xd != nullptr ? c.xd[1 + ui] : 0.0;
-      f_roll = std::clamp(-p_.brake_stiffness_lbf_per_ft * d - hold / p_.slip_speed_fps * v_roll, -hold, hold);
+      hold_out[i] = hold;
+      const double d = xd[1 + i];
+      f_roll = std::clamp(-brake_stiffness * d - hold / slip_speed * v_roll, -hold, hold);
     }
-    const double side_ref = std::max(std::abs(v_roll) * tan_side_slip_, p_.slip_speed_fps);
-    double f_side = -p_.side_mu[ui] * normal * sat(v_side / side_ref);
-    const double limit = std::max(p_.side_mu[ui], mu_roll) * normal;
+    const double side_ref = std::max(std::abs(v_roll) * tan_side_slip, slip_speed);
+    double f_side = -side_mu[i] * normal * sat(v_side / side_ref);
+    const double limit = std::max(side_mu[i], mu_roll) * normal;
     const double mag = std::hypot(f_roll, f_side);
     if (mag > limit && mag > 0) {
       f_roll *= limit / mag;
@@ -158,29 +180,32 @@ void GroundContactBlock::calc_direct_outputs(const StepContext& c) {
     moment += r_contact.cross(f_body);
   }
   for (int k = 0; k < 3; ++k) {
-    out(P.force)[k] = force[k];
-    out(P.moment)[k] = moment[k];
+    c.out(P.force)[k] = force[k];
+    c.out(P.moment)[k] = moment[k];
   }
-  out(P.on_ground)[0] = on_ground ? 1.0 : 0.0;
-  out(P.wow)[0] = wow;
-  out(P.crashed)[0] = (crashed || (c.xd != nullptr && c.xd[0] != 0)) ? 1.0 : 0.0;
+  c.out(P.on_ground)[0] = on_ground ? 1.0 : 0.0;
+  c.out(P.wow)[0] = wow;
+  c.out(P.crashed)[0] = (crashed || xd[0] != 0) ? 1.0 : 0.0;
 }
 
-void GroundContactBlock::calc_update(const StepContext& c, double* xd_next) const {
+void GroundContactBlock::calc_update(const BlockContext& c, double* xd_next) const {
   // Runs after the major evaluation at t_n, whose output already holds
   // max(latch, crashed now) and each point's roll speed and brake hold.
-  xd_next[0] = out(port_.crashed)[0];
+  xd_next[0] = c.out(port_.crashed)[0];
+  const double stiffness = c.param(param_.brake_stiffness);
+  const double* hold_out = c.out(port_.hold);
+  const double* roll_speed = c.out(port_.roll_speed);
   const int n = p_.count();
   for (int i = 0; i < n; ++i) {
-    const double hold = out(port_.hold)[i];
+    const double hold = hold_out[i];
     // Brake off or wheel in the air: the tire relaxes (also when a live
     // change set the stiffness to nothing: no hold, as before it existed).
-    if (hold <= 0 || !(p_.brake_stiffness_lbf_per_ft > 0)) {
+    if (hold <= 0 || !(stiffness > 0)) {
       xd_next[1 + i] = 0;
       continue;
     }
-    const double limit_ft = hold / p_.brake_stiffness_lbf_per_ft;
-    xd_next[1 + i] = std::clamp(c.xd[1 + i] + out(port_.roll_speed)[i] * dt_s_, -limit_ft, limit_ft);
+    const double limit_ft = hold / stiffness;
+    xd_next[1 + i] = std::clamp(c.xd()[1 + i] + roll_speed[i] * dt_s_, -limit_ft, limit_ft);
   }
 }
 

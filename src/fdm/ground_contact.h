@@ -21,7 +21,8 @@
 //     compression_ft (n, ft)        per point: depth below the ground, >= 0
 //     normal_lbf (n, lbf)           per point: normal force
 //     crashed_flag (1, "1")         1 from the first step a point went deeper
-//                                   than crash_depth_ft (latched until reset)
+//                                   than crash_depth_ft (latched until reset);
+//                                   declared OutputMeaning::crashed_flag
 //     roll_fps (n, ft/s)            per point: ground speed along the wheel
 //     brake_hold_lbf (n, lbf)       per point: what a held brake can resist
 //                                   now, (rolling_mu + brake_mu brake) N (0
@@ -99,21 +100,28 @@ class GroundContactBlock final : public Block {
   // The factory checks user input; the constructor asserts consistency.
   GroundContactBlock(std::string name, GroundContactParams params);
 
+  // The parameters as loaded; the values flown (all but the geometry are
+  // tunable) live in each context.
   const GroundContactParams& params_in_use() const { return p_; }
 
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_update(const StepContext& c, double* xd_next) const override;
-  void on_param_changed(int param_index) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_update(const BlockContext& c, double* xd_next) const override;
+  void on_params_changed(const BlockContext& c) const override;
   void prepare(double base_dt_s) override { dt_s_ = base_dt_s; }
 
  private:
-  GroundContactParams p_;
-  double tan_side_slip_ = 0;
+  GroundContactParams p_;  // at load; the geometry (points_body_ft) is read from here
   double dt_s_ = 0;
+  CacheSlot derived_;  // tan(side_slip_angle)
   struct Ports {
-    int alt, quat, u, v, w, p, q, r, brake, rudder;
-    int force, moment, on_ground, wow, compression, normal, crashed, roll_speed, hold;
+    InputPort alt, quat, u, v, w, p, q, r, brake, rudder;
+    OutputPort force, moment, on_ground, wow, compression, normal, crashed, roll_speed, hold;
   } port_{};
+  struct Params {
+    Param spring, damping, braked, steerable, rolling_mu, side_mu;  // per point
+    Param ground_alt, brake_mu, slip_speed, side_slip_angle, steering, max_steer, crash_depth,
+        brake_stiffness;
+  } param_{};
 };
 
 BlockType ground_contact_block_type();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "sim/input_error.h"
 #include "sim/units.h"
 
 namespace pheagle {
@@ -52,7 +53,7 @@ Eigen::Quaterniond quat_of(const double* x) {
 }  // namespace
 
 Kinematics::Kinematics(std::string name, KinematicsInitial init)
-    : Block("kinematics", std::move(name)), init_(init) {
+    : Block("kinematics", std::move(name)) {
   p_ = declare_input("p_radps", 1, "rad/s", false, "body roll rate", true);
   q_ = declare_input("q_radps", 1, "rad/s", false, "body pitch rate", true);
   r_ = declare_input("r_radps", 1, "rad/s", false, "body yaw rate", true);
@@ -79,74 +80,71 @@ Kinematics::Kinematics(std::string name, KinematicsInitial init)
   declare_continuous_state("north_ft", "ft");
   declare_continuous_state("east_ft", "ft");
   declare_continuous_state("down_ft", "ft");
-  for (const char* s : {"q0", "q1", "q2", "q3"}) declare_continuous_state(s, "1");
+  const int q0 = declare_quaternion_state("");  // q0..q3, renormalized by the framework
+  PHEAGLE_ASSERT(q0 == kQ0);
 
-  declare_param("north_ft", &init_.north_ft, 1, "ft", false, "initial position north");
-  declare_param("east_ft", &init_.east_ft, 1, "ft", false, "initial position east");
-  declare_param("alt_ft", &init_.alt_ft, 1, "ft", false, "initial altitude");
-  declare_param("phi", &init_.phi_rad, 1, "rad", false, "initial bank angle");
-  declare_param("theta", &init_.theta_rad, 1, "rad", false, "initial pitch attitude");
-  declare_param("psi", &init_.psi_rad, 1, "rad", false, "initial heading");
+  north0_ = declare_param("north_ft", init.north_ft, "ft", false, "initial position north");
+  east0_ = declare_param("east_ft", init.east_ft, "ft", false, "initial position east");
+  alt0_ = declare_param("alt_ft", init.alt_ft, "ft", false, "initial altitude");
+  phi0_ = declare_param("phi", init.phi_rad, "rad", false, "initial bank angle");
+  theta0_ = declare_param("theta", init.theta_rad, "rad", false, "initial pitch attitude");
+  psi0_ = declare_param("psi", init.psi_rad, "rad", false, "initial heading");
 }
 
-void Kinematics::initialize(double* x, double* xd) const {
+void Kinematics::initialize(const BlockContext& c, double* x, double* xd) const {
   (void)xd;
-  x[kN] = init_.north_ft;
-  x[kE] = init_.east_ft;
-  x[kD] = -init_.alt_ft;
-  const Eigen::Quaterniond q = kinematics::quat_from_euler(init_.phi_rad, init_.theta_rad, init_.psi_rad);
+  x[kN] = c.param(north0_);
+  x[kE] = c.param(east0_);
+  x[kD] = -c.param(alt0_);
+  const Eigen::Quaterniond q =
+      kinematics::quat_from_euler(c.param(phi0_), c.param(theta0_), c.param(psi0_));
   x[kQ0] = q.w();
   x[kQ0 + 1] = q.x();
   x[kQ0 + 2] = q.y();
   x[kQ0 + 3] = q.z();
 }
 
-void Kinematics::calc_state_outputs(const StepContext& c) {
-  out(north_)[0] = c.x[kN];
-  out(east_)[0] = c.x[kE];
-  out(alt_)[0] = -c.x[kD];
+void Kinematics::calc_state_outputs(const BlockContext& c) const {
+  const double* x = c.x();
+  c.out(north_)[0] = x[kN];
+  c.out(east_)[0] = x[kE];
+  c.out(alt_)[0] = -x[kD];
   // Solver stages see unnormalized quaternions; the angles use the unit one.
-  const Eigen::Quaterniond q = quat_of(c.x).normalized();
+  const Eigen::Quaterniond q = quat_of(x).normalized();
   const Eigen::Vector3d e = kinematics::euler_from_quat(q);
-  out(phi_)[0] = e.x();
-  out(theta_)[0] = e.y();
-  out(psi_)[0] = e.z();
-  double* qo = out(quat_);
+  c.out(phi_)[0] = e.x();
+  c.out(theta_)[0] = e.y();
+  c.out(psi_)[0] = e.z();
+  double* qo = c.out(quat_);
   qo[0] = q.w();
   qo[1] = q.x();
   qo[2] = q.y();
   qo[3] = q.z();
 }
 
-Eigen::Vector3d Kinematics::ned_velocity(const double* x) const {
-  const Eigen::Vector3d vb = kinematics::body_velocity(in(vt_)[0], in(alpha_)[0], in(beta_)[0]) +
-                             Eigen::Vector3d(in(u_)[0], in(v_)[0], in(w_)[0]);
-  return quat_of(x).normalized() * vb;
+Eigen::Vector3d Kinematics::ned_velocity(const BlockContext& c) const {
+  const Eigen::Vector3d vb =
+      kinematics::body_velocity(c.in(vt_)[0], c.in(alpha_)[0], c.in(beta_)[0]) +
+      Eigen::Vector3d(c.in(u_)[0], c.in(v_)[0], c.in(w_)[0]);
+  return quat_of(c.x()).normalized() * vb;
 }
 
-void Kinematics::calc_direct_outputs(const StepContext& c) {
-  const Eigen::Vector3d v = ned_velocity(c.x);
-  out(vn_)[0] = v.x();
-  out(ve_)[0] = v.y();
-  out(vd_)[0] = v.z();
-  out(speed_)[0] = v.norm();  // a rotation keeps the length: |v_ned| = |v_body|
+void Kinematics::calc_direct_outputs(const BlockContext& c) const {
+  const Eigen::Vector3d v = ned_velocity(c);
+  c.out(vn_)[0] = v.x();
+  c.out(ve_)[0] = v.y();
+  c.out(vd_)[0] = v.z();
+  c.out(speed_)[0] = v.norm();  // a rotation keeps the length: |v_ned| = |v_body|
 }
 
-void Kinematics::calc_derivatives(const StepContext& c, double* xdot) const {
-  const Eigen::Vector3d v = ned_velocity(c.x);
+void Kinematics::calc_derivatives(const BlockContext& c, double* xdot) const {
+  const Eigen::Vector3d v = ned_velocity(c);
   xdot[kN] = v.x();
   xdot[kE] = v.y();
   xdot[kD] = v.z();
-  const Eigen::Vector4d qd =
-      kinematics::quat_derivative(quat_of(c.x), Eigen::Vector3d(in(p_)[0], in(q_)[0], in(r_)[0]));
+  const Eigen::Vector4d qd = kinematics::quat_derivative(
+      quat_of(c.x()), Eigen::Vector3d(c.in(p_)[0], c.in(q_)[0], c.in(r_)[0]));
   for (int i = 0; i < 4; ++i) xdot[kQ0 + i] = qd(i);
-}
-
-void Kinematics::project_state(double* x) const {
-  const double norm = std::sqrt(x[kQ0] * x[kQ0] + x[kQ0 + 1] * x[kQ0 + 1] +
-                                x[kQ0 + 2] * x[kQ0 + 2] + x[kQ0 + 3] * x[kQ0 + 3]);
-  if (norm > 0)
-    for (int i = 0; i < 4; ++i) x[kQ0 + i] /= norm;
 }
 
 namespace {

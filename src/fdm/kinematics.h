@@ -26,7 +26,7 @@
 //              + [u, v, w]
 //     [N E D]' = R(q) v_body                      (body -> NED)
 //     q' = 1/2 q (x) [0, p, q, r]                 (quaternion product)
-//     project_state: q <- q / |q|
+//     q <- q / |q| after every step (a declared quaternion state)
 //   Params: north_ft, east_ft, alt_ft, phi, theta, psi (initial position and
 //   attitude; angles unit-aware, e.g. "10 deg").
 #include <array>
@@ -58,20 +58,20 @@ class Kinematics final : public Block {
  public:
   Kinematics(std::string name, KinematicsInitial init);
 
-  void initialize(double* x, double* xd) const override;
-  void calc_state_outputs(const StepContext& c) override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_derivatives(const StepContext& c, double* xdot) const override;
-  void project_state(double* x) const override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_state_outputs(const BlockContext& c) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_derivatives(const BlockContext& c, double* xdot) const override;
 
  private:
   // NED velocity from the current inputs and the state's attitude.
-  Eigen::Vector3d ned_velocity(const double* x) const;
+  Eigen::Vector3d ned_velocity(const BlockContext& c) const;
 
-  KinematicsInitial init_;
-  int p_ = -1, q_ = -1, r_ = -1, vt_ = -1, alpha_ = -1, beta_ = -1, u_ = -1, v_ = -1, w_ = -1;
-  int north_ = -1, east_ = -1, alt_ = -1, phi_ = -1, theta_ = -1, psi_ = -1, quat_ = -1;
-  int vn_ = -1, ve_ = -1, vd_ = -1, speed_ = -1;
+  InputPort p_, q_, r_, vt_, alpha_, beta_, u_, v_, w_;
+  OutputPort north_, east_, alt_, phi_, theta_, psi_, quat_;
+  OutputPort vn_, ve_, vd_, speed_;
+  // The initial condition, fixed at load (initialize reads the context's values).
+  Param north0_, east0_, alt0_, phi0_, theta0_, psi0_;
 };
 
 BlockType kinematics_block_type();

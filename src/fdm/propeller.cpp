@@ -34,7 +34,7 @@ double propeller_thrust_lbf(const PropellerParams& p, double throttle, double vt
 }
 
 PropellerBlock::PropellerBlock(std::string name, const PropellerParams& params)
-    : Block("propeller", std::move(name)), p_(params) {
+    : Block("propeller", std::move(name)) {
   throttle_ = declare_input("throttle", 1, "1", true, "throttle, 0 idle .. 1 full");
   vt_ = declare_input("vt_fps", 1, "ft/s", true, "true airspeed");
   rho_ = declare_input("density_slugft3", 1, "slug/ft^3", true,
@@ -42,23 +42,25 @@ PropellerBlock::PropellerBlock(std::string name, const PropellerParams& params)
   thrust_ = declare_output("thrust_lbf", 1, "lbf", true, "thrust");
   force_ = declare_output("force_body_lbf", 3, "lbf", true, "thrust along body x, through the cg");
   power_ = declare_output("power_hp", 1, "hp", true, "shaft power at this throttle and density");
-  declare_param("static_thrust_lbf", &p_.static_thrust_lbf, 1, "lbf", true,
-                "full-throttle thrust at rest, sea level");
-  declare_param("power_hp", &p_.power_hp, 1, "hp", true, "full-throttle shaft power, sea level");
-  declare_param("efficiency", &p_.efficiency, 1, "1", true, "propulsive efficiency at speed");
+  static_thrust_ = declare_param("static_thrust_lbf", params.static_thrust_lbf, "lbf", true,
+                                 "full-throttle thrust at rest, sea level");
+  power_hp_ = declare_param("power_hp", params.power_hp, "hp", true, "full-throttle shaft power, sea level");
+  efficiency_ = declare_param("efficiency", params.efficiency, "1", true, "propulsive efficiency at speed");
 }
 
-void PropellerBlock::calc_direct_outputs(const StepContext&) {
-  const double rho = in(rho_)[0];
-  const double throttle = in(throttle_)[0];
-  const double thrust = propeller_thrust_lbf(p_, throttle, in(vt_)[0], rho);
+void PropellerBlock::calc_direct_outputs(const BlockContext& c) const {
+  const PropellerParams p{c.param(static_thrust_), c.param(power_hp_), c.param(efficiency_)};
+  const double rho = c.in(rho_)[0];
+  const double throttle = c.in(throttle_)[0];
+  const double thrust = propeller_thrust_lbf(p, throttle, c.in(vt_)[0], rho);
   double sigma = 1, lapse = 1;
   lapse_of(rho, &sigma, &lapse);
-  out(thrust_)[0] = thrust;
-  out(force_)[0] = thrust;
-  out(force_)[1] = 0;
-  out(force_)[2] = 0;
-  out(power_)[0] = std::clamp(throttle, 0.0, 1.0) * p_.power_hp * lapse;
+  double* force = c.out(force_);
+  c.out(thrust_)[0] = thrust;
+  force[0] = thrust;
+  force[1] = 0;
+  force[2] = 0;
+  c.out(power_)[0] = std::clamp(throttle, 0.0, 1.0) * p.power_hp * lapse;
 }
 
 namespace {

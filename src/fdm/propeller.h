@@ -46,11 +46,12 @@ double propeller_thrust_lbf(const PropellerParams& p, double throttle, double vt
 class PropellerBlock final : public Block {
  public:
   PropellerBlock(std::string name, const PropellerParams& params);
-  void calc_direct_outputs(const StepContext& c) override;
+  void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
-  PropellerParams p_;
-  int throttle_ = -1, vt_ = -1, rho_ = -1, thrust_ = -1, force_ = -1, power_ = -1;
+  InputPort throttle_, vt_, rho_;
+  OutputPort thrust_, force_, power_;
+  Param static_thrust_, power_hp_, efficiency_;  // tunable: read from the context
 };
 
 BlockType propeller_block_type();

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "sim/input_error.h"
 #include "sim/units.h"
 
 namespace pheagle {
@@ -25,11 +26,7 @@ RigidBodyState SixDofInitialCondition::state() const {
 
 SixDofBlock::SixDofBlock(std::string name, const SixDofModel& model,
                          const SixDofInitialCondition& ic)
-    : Block("sixdof", std::move(name)),
-      model_(model),
-      ic_(ic),
-      throttle_thrust_lbf_(model.throttle_thrust_lbf),
-      throttle_trim_(model.throttle_trim) {
+    : Block("sixdof", std::move(name)), model_(model), ic_(ic) {
   Ports& P = port_;
   P.elevator = declare_input("elevator_rad", 1, "rad", true, "elevator, + trailing edge down (nose down)");
   P.aileron = declare_input("aileron_rad", 1, "rad", true, "aileron, + rolls right");
@@ -78,100 +75,106 @@ SixDofBlock::SixDofBlock(std::string name, const SixDofModel& model,
   for (const char* s : {"north_ft", "east_ft", "down_ft", "u_fps", "v_fps", "w_fps"})
     declare_continuous_state(s, std::string(s).ends_with("_ft") ? "ft" : "ft/s");
   for (const char* s : {"p_radps", "q_radps", "r_radps"}) declare_continuous_state(s, "rad/s");
-  for (const char* s : {"q0", "q1", "q2", "q3"}) declare_continuous_state(s, "1");
+  const int q0 = declare_quaternion_state("");  // q0..q3, renormalized by the framework
+  PHEAGLE_ASSERT(q0 == rb::kQ0);
 
-  declare_param("throttle_thrust_lbf", &throttle_thrust_lbf_, 1, "lbf", true,
-                "thrust per unit throttle away from throttle_trim");
-  declare_param("throttle_trim", &throttle_trim_, 1, "1", true,
-                "throttle at which thrust equals the SAD trim drag");
-  ic_values_ = {ic.alt_ft,    ic.north_ft,  ic.east_ft,   ic.u_fps,   ic.v_fps,   ic.w_fps,
-                ic.phi_rad,   ic.theta_rad, ic.psi_rad,   ic.p_radps, ic.q_radps, ic.r_radps};
+  throttle_thrust_lbf_ = declare_param("throttle_thrust_lbf", model.throttle_thrust_lbf, "lbf", true,
+                                       "thrust per unit throttle away from throttle_trim");
+  throttle_trim_ = declare_param("throttle_trim", model.throttle_trim, "1", true,
+                                 "throttle at which thrust equals the SAD trim drag");
+  const double values[12] = {ic.alt_ft,  ic.north_ft,  ic.east_ft, ic.u_fps,   ic.v_fps,   ic.w_fps,
+                             ic.phi_rad, ic.theta_rad, ic.psi_rad, ic.p_radps, ic.q_radps, ic.r_radps};
   const char* names[12] = {"alt_ft", "north_ft", "east_ft", "u_fps", "v_fps", "w_fps",
                            "phi",    "theta",    "psi",     "p",     "q",     "r"};
   const char* units[12] = {"ft", "ft", "ft", "ft/s", "ft/s", "ft/s",
                            "rad", "rad", "rad", "rad/s", "rad/s", "rad/s"};
-  for (size_t i = 0; i < ic_values_.size(); ++i)
-    declare_param(names[i], &ic_values_[i], 1, units[i], false,
-                  std::string("initial ") + names[i] +
-                      (i >= 3 && i <= 5 ? " (or give vt_fps, alpha, beta)" : ""));
+  for (size_t i = 0; i < ic_params_.size(); ++i)
+    ic_params_[i] = declare_param(names[i], values[i], units[i], false,
+                                  std::string("initial ") + names[i] +
+                                      (i >= 3 && i <= 5 ? " (or give vt_fps, alpha, beta)" : ""));
+  xdot_ = declare_cache(rb::kNumStates);
 }
 
-void SixDofBlock::initialize(double* x, double*) const {
-  const RigidBodyState x0 = ic_.state();
+void SixDofBlock::initialize(const BlockContext& c, double* x, double*) const {
+  // From the context's initial-condition parameters (the order declared above).
+  SixDofInitialCondition ic;
+  double* fields[12] = {&ic.alt_ft,  &ic.north_ft,  &ic.east_ft, &ic.u_fps,   &ic.v_fps,   &ic.w_fps,
+                        &ic.phi_rad, &ic.theta_rad, &ic.psi_rad, &ic.p_radps, &ic.q_radps, &ic.r_radps};
+  for (size_t i = 0; i < ic_params_.size(); ++i) *fields[i] = c.param(ic_params_[i]);
+  const RigidBodyState x0 = ic.state();
   for (int i = 0; i < rb::kNumStates; ++i) x[i] = x0[i];
 }
 
-void SixDofBlock::calc_state_outputs(const StepContext& c) {
-  const Eigen::Map<const RigidBodyState> x(c.x);
+void SixDofBlock::calc_state_outputs(const BlockContext& c) const {
+  const Eigen::Map<const RigidBodyState> x(c.x());
   const Ports& P = port_;
-  out(P.north)[0] = x[rb::kNorth];
-  out(P.east)[0] = x[rb::kEast];
-  out(P.alt)[0] = -x[rb::kDown];
-  out(P.u)[0] = x[rb::kU];
-  out(P.v)[0] = x[rb::kV];
-  out(P.w)[0] = x[rb::kW];
-  out(P.p)[0] = x[rb::kP];
-  out(P.q)[0] = x[rb::kQ];
-  out(P.r)[0] = x[rb::kR];
+  c.out(P.north)[0] = x[rb::kNorth];
+  c.out(P.east)[0] = x[rb::kEast];
+  c.out(P.alt)[0] = -x[rb::kDown];
+  c.out(P.u)[0] = x[rb::kU];
+  c.out(P.v)[0] = x[rb::kV];
+  c.out(P.w)[0] = x[rb::kW];
+  c.out(P.p)[0] = x[rb::kP];
+  c.out(P.q)[0] = x[rb::kQ];
+  c.out(P.r)[0] = x[rb::kR];
   const Quaternion4 q = x.segment<4>(rb::kQ0);
-  for (int i = 0; i < 4; ++i) out(P.quat)[i] = q[i];
+  for (int i = 0; i < 4; ++i) c.out(P.quat)[i] = q[i];
   // The trigonometry below is most of this block's output cost; inside
-  // solver stages it is skipped unless a wired block reads it (Block::wanted).
-  if (wanted(c, P.phi) || wanted(c, P.theta) || wanted(c, P.psi)) {
+  // solver stages it is skipped unless a wired block reads it (BlockContext::wanted).
+  if (c.wanted(P.phi) || c.wanted(P.theta) || c.wanted(P.psi)) {
     const EulerAngles e = euler_from_quaternion(q);
-    out(P.phi)[0] = e.phi_rad;
-    out(P.theta)[0] = e.theta_rad;
-    out(P.psi)[0] = e.psi_rad;
+    c.out(P.phi)[0] = e.phi_rad;
+    c.out(P.theta)[0] = e.theta_rad;
+    c.out(P.psi)[0] = e.psi_rad;
   }
-  if (wanted(c, P.alpha)) out(P.alpha)[0] = angle_of_attack_rad(x[rb::kU], x[rb::kW]);
-  if (wanted(c, P.beta)) out(P.beta)[0] = sideslip_rad(x[rb::kU], x[rb::kV], x[rb::kW]);
+  if (c.wanted(P.alpha)) c.out(P.alpha)[0] = angle_of_attack_rad(x[rb::kU], x[rb::kW]);
+  if (c.wanted(P.beta)) c.out(P.beta)[0] = sideslip_rad(x[rb::kU], x[rb::kV], x[rb::kW]);
   const Eigen::Vector3d vel = x.segment<3>(rb::kU);
-  if (wanted(c, P.vt)) out(P.vt)[0] = vel.norm();
-  if (wanted(c, P.vn) || wanted(c, P.ve) || wanted(c, P.vd)) {
+  if (c.wanted(P.vt)) c.out(P.vt)[0] = vel.norm();
+  if (c.wanted(P.vn) || c.wanted(P.ve) || c.wanted(P.vd)) {
     // Within a solver stage |q| may differ from 1 by the step's truncation
     // error; the NED velocity uses the unit quaternion.
     const Eigen::Vector3d vned = body_from_ned(q / q.norm()).transpose() * vel;
-    out(P.vn)[0] = vned[0];
-    out(P.ve)[0] = vned[1];
-    out(P.vd)[0] = vned[2];
+    c.out(P.vn)[0] = vned[0];
+    c.out(P.ve)[0] = vned[1];
+    c.out(P.vd)[0] = vned[2];
   }
 }
 
-void SixDofBlock::calc_direct_outputs(const StepContext& c) {
+void SixDofBlock::calc_direct_outputs(const BlockContext& c) const {
   const Ports& P = port_;
   SixDofInputs u;
-  u.elevator_rad = Block::in(P.elevator)[0];
-  u.aileron_rad = Block::in(P.aileron)[0];
-  u.rudder_rad = Block::in(P.rudder)[0];
-  u.throttle = Block::in(P.throttle)[0];
-  u.density_slugft3 = Block::in(P.density)[0];
-  u.force_body_lbf = Eigen::Vector3d(Block::in(P.force)[0], Block::in(P.force)[1], Block::in(P.force)[2]);
-  u.moment_body_ftlbf = Eigen::Vector3d(Block::in(P.moment)[0], Block::in(P.moment)[1], Block::in(P.moment)[2]);
+  u.elevator_rad = c.in(P.elevator)[0];
+  u.aileron_rad = c.in(P.aileron)[0];
+  u.rudder_rad = c.in(P.rudder)[0];
+  u.throttle = c.in(P.throttle)[0];
+  u.density_slugft3 = c.in(P.density)[0];
+  const double* f = c.in(P.force);
+  const double* m = c.in(P.moment);
+  u.force_body_lbf = Eigen::Vector3d(f[0], f[1], f[2]);
+  u.moment_body_ftlbf = Eigen::Vector3d(m[0], m[1], m[2]);
+  // The throttle law flown: this context's (live-tunable) values, not the model's.
+  const SixDofThrottleLaw throttle{c.param(throttle_thrust_lbf_), c.param(throttle_trim_)};
+  double* xdot = c.cache(xdot_);
   SixDofAux aux;
-  sixdof_derivatives(model_, c.x, u, xdot_.data(), &aux);
-  out(P.qbar)[0] = aux.qbar_psf;
-  out(P.nz)[0] = -aux.specific_force_fps2[2] / kG0_fps2;
-  out(P.ny)[0] = aux.specific_force_fps2[1] / kG0_fps2;
-  out(P.alphadot)[0] = aux.alphadot_radps;
-  for (int i = 0; i < 3; ++i) out(P.accel)[i] = aux.specific_force_fps2[i];
-  out(P.udot)[0] = xdot_[rb::kU];
-  out(P.vdot)[0] = xdot_[rb::kV];
-  out(P.wdot)[0] = xdot_[rb::kW];
-  out(P.pdot)[0] = xdot_[rb::kP];
-  out(P.qdot)[0] = xdot_[rb::kQ];
-  out(P.rdot)[0] = xdot_[rb::kR];
+  sixdof_derivatives(model_, throttle, c.x(), u, xdot, &aux);
+  c.out(P.qbar)[0] = aux.qbar_psf;
+  c.out(P.nz)[0] = -aux.specific_force_fps2[2] / kG0_fps2;
+  c.out(P.ny)[0] = aux.specific_force_fps2[1] / kG0_fps2;
+  c.out(P.alphadot)[0] = aux.alphadot_radps;
+  for (int i = 0; i < 3; ++i) c.out(P.accel)[i] = aux.specific_force_fps2[i];
+  c.out(P.udot)[0] = xdot[rb::kU];
+  c.out(P.vdot)[0] = xdot[rb::kV];
+  c.out(P.wdot)[0] = xdot[rb::kW];
+  c.out(P.pdot)[0] = xdot[rb::kP];
+  c.out(P.qdot)[0] = xdot[rb::kQ];
+  c.out(P.rdot)[0] = xdot[rb::kR];
 }
 
-void SixDofBlock::calc_derivatives(const StepContext&, double* xdot) const {
-  // The Diagram runs calc_direct_outputs on the same (t, x) just before.
-  for (int i = 0; i < rb::kNumStates; ++i) xdot[i] = xdot_[static_cast<size_t>(i)];
-}
-
-void SixDofBlock::project_state(double* x) const { normalize_attitude(x); }
-
-void SixDofBlock::on_param_changed(int) {
-  model_.throttle_thrust_lbf = throttle_thrust_lbf_;
-  model_.throttle_trim = throttle_trim_;
+void SixDofBlock::calc_derivatives(const BlockContext& c, double* xdot) const {
+  // The Diagram runs calc_direct_outputs on the same context, (t, x) just before.
+  const double* k = c.cache(xdot_);
+  for (int i = 0; i < rb::kNumStates; ++i) xdot[i] = k[i];
 }
 
 namespace {

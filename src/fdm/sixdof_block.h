@@ -1,7 +1,8 @@
 #pragma once
 // The nonlinear 6-DOF airplane from a SAD file (fdm/sixdof_model.h holds the
 // equations; this block wraps them). The solver integrates its 13 states;
-// project_state renormalizes the quaternion after every step.
+// the quaternion is a declared one, renormalized by the framework after
+// every step.
 //
 // @system sixdof
 //   Inputs (all feedthrough: they reach the accelerations):
@@ -75,29 +76,29 @@ class SixDofBlock final : public Block {
  public:
   SixDofBlock(std::string name, const SixDofModel& model, const SixDofInitialCondition& ic);
 
+  // The model as loaded: its throttle_thrust_lbf and throttle_trim are the
+  // values at load; the ones flown live in each context (tunable params).
   const SixDofModel& model() const { return model_; }
   const SixDofInitialCondition& initial_condition() const { return ic_; }
 
-  void initialize(double* x, double* xd) const override;
-  void calc_state_outputs(const StepContext& c) override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_derivatives(const StepContext& c, double* xdot) const override;
-  void project_state(double* x) const override;
-  void on_param_changed(int param_index) override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_state_outputs(const BlockContext& c) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_derivatives(const BlockContext& c, double* xdot) const override;
 
  private:
   SixDofModel model_;
   SixDofInitialCondition ic_;
-  // Tunable copies (the model's own fields are refreshed from them).
-  double throttle_thrust_lbf_, throttle_trim_;
-  // Initial-condition values as declared parameters (documentation, help).
-  std::array<double, 12> ic_values_{};
-  // calc_direct_outputs computes the derivative; calc_derivatives hands it over.
-  std::array<double, rb::kNumStates> xdot_{};
+  Param throttle_thrust_lbf_, throttle_trim_;
+  // Initial condition as declared parameters, in the order of
+  // SixDofInitialCondition's fields as named in the constructor.
+  std::array<Param, 12> ic_params_{};
+  // calc_direct_outputs computes the derivative (13); calc_derivatives hands it over.
+  CacheSlot xdot_;
   struct Ports {
-    int elevator, aileron, rudder, throttle, density, force, moment;
-    int north, east, alt, u, v, w, p, q, r, phi, theta, psi, alpha, beta, vt, vn, ve, vd, quat;
-    int qbar, nz, ny, alphadot, accel, udot, vdot, wdot, pdot, qdot, rdot;
+    InputPort elevator, aileron, rudder, throttle, density, force, moment;
+    OutputPort north, east, alt, u, v, w, p, q, r, phi, theta, psi, alpha, beta, vt, vn, ve, vd, quat;
+    OutputPort qbar, nz, ny, alphadot, accel, udot, vdot, wdot, pdot, qdot, rdot;
   } port_{};
 };
 

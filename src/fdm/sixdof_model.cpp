@@ -49,6 +49,11 @@ RigidBodyState sad_trim_state(const SadData& sad) {
 
 void sixdof_derivatives(const SixDofModel& m, const double* xp, const SixDofInputs& in,
                         double* xdotp, SixDofAux* aux) {
+  sixdof_derivatives(m, SixDofThrottleLaw{m.throttle_thrust_lbf, m.throttle_trim}, xp, in, xdotp, aux);
+}
+
+void sixdof_derivatives(const SixDofModel& m, const SixDofThrottleLaw& throttle, const double* xp,
+                        const SixDofInputs& in, double* xdotp, SixDofAux* aux) {
   const SadData& s = m.sad;
   const Eigen::Map<const RigidBodyState> x(xp);
   Eigen::Map<RigidBodyState> xdot(xdotp);
@@ -97,7 +102,7 @@ void sixdof_derivatives(const SixDofModel& m, const double* xp, const SixDofInpu
 
   // ---- thrust ----
   const double thrust = m.thrust_trim_lbf + s.ctxu * uhat * m.qbar_trim_psf * s.wing_area_ft2 +
-                        m.throttle_thrust_lbf * (in.throttle - m.throttle_trim);
+                        throttle.thrust_lbf * (in.throttle - throttle.trim);
 
   // Wind (X_w, Y_w, Z_w) = (-D, Y, -L) to body.
   const Eigen::Vector3d xw(ca * cb, sb, sa * cb), yw(-ca * sb, cb, -sa * sb), zw(-sa, 0.0, ca);

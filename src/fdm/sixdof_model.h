@@ -94,9 +94,20 @@ struct SixDofAux {
   Eigen::Vector3d specific_force_fps2 = Eigen::Vector3d::Zero();
 };
 
+// The throttle law's two numbers (thrust = ... + thrust_lbf (throttle -
+// trim)), apart from the model when they are tuned live: a block keeps them
+// in its context, the model keeps the values it was compiled with.
+struct SixDofThrottleLaw {
+  double thrust_lbf = 200;  // throttle_thrust_lbf
+  double trim = 1;          // throttle_trim
+};
+
 // xdot (13) = f(x (13), inputs); aux may be null. No allocation, no throw.
+// The first form uses the model's own throttle_thrust_lbf and throttle_trim.
 void sixdof_derivatives(const SixDofModel& model, const double* x, const SixDofInputs& in,
                         double* xdot, SixDofAux* aux);
+void sixdof_derivatives(const SixDofModel& model, const SixDofThrottleLaw& throttle, const double* x,
+                        const SixDofInputs& in, double* xdot, SixDofAux* aux);
 
 inline RigidBodyState sixdof_derivatives(const SixDofModel& model, const RigidBodyState& x,
                                          const SixDofInputs& in, SixDofAux* aux = nullptr) {

@@ -159,9 +159,9 @@ StateSpace::StateSpace(std::string type, std::string name, LinearModel model, Ti
   const bool any_d = !model_.D.isZero(0.0);
 
   if (model_.input_names.empty()) {
-    declare_input("u", m, "", any_d, "model input vector (perturbation from trim)", true);
+    const InputPort u = declare_input("u", m, "", any_d, "model input vector (perturbation from trim)", true);
     for (int j = 0; j < m; ++j) {
-      in_port_.push_back(0);
+      in_port_.push_back(u);
       in_elem_.push_back(j);
     }
   } else {
@@ -175,9 +175,9 @@ StateSpace::StateSpace(std::string type, std::string name, LinearModel model, Ti
     }
   }
   if (model_.output_names.empty()) {
-    declare_output("y", p, "", any_d, "model output vector y = C x + D u");
+    const OutputPort y = declare_output("y", p, "", any_d, "model output vector y = C x + D u");
     for (int i = 0; i < p; ++i) {
-      out_port_.push_back(0);
+      out_port_.push_back(y);
       out_elem_.push_back(i);
       row_direct_.push_back(any_d ? 1 : 0);
     }
@@ -185,10 +185,17 @@ StateSpace::StateSpace(std::string type, std::string name, LinearModel model, Ti
     for (int i = 0; i < p; ++i) {
       const std::string& nm = model_.output_names[static_cast<size_t>(i)];
       const bool direct = row_nonzero[static_cast<size_t>(i)] != 0;
-      out_port_.push_back(declare_output(nm, 1, unit_from_name(nm), direct,
-                                         "model output " + std::to_string(i + 1) + " (row of C)"));
+      const OutputPort y = declare_output(nm, 1, unit_from_name(nm), direct,
+                                          "model output " + std::to_string(i + 1) + " (row of C)");
+      out_port_.push_back(y);
       out_elem_.push_back(0);
       row_direct_.push_back(direct ? 1 : 0);
+      if (!direct || model_.input_names.empty()) continue;
+      // This output reads only the inputs of its row's nonzero D entries.
+      std::vector<InputPort> from;
+      for (int j = 0; j < m; ++j)
+        if (model_.D(i, j) != 0.0) from.push_back(in_port_[static_cast<size_t>(j)]);
+      set_feedthrough(y, std::move(from));
     }
   }
   for (const auto& s : model_.state_names) {
@@ -198,69 +205,66 @@ StateSpace::StateSpace(std::string type, std::string name, LinearModel model, Ti
       declare_discrete_state(s, unit_from_name(s));
   }
   const char* store = " (column-major)";
-  declare_param("A", model_.A.data(), static_cast<int>(model_.A.size()), "", false,
-                std::string("state matrix, n x n") + store);
-  declare_param("B", model_.B.data(), static_cast<int>(model_.B.size()), "", false,
-                std::string("input matrix, n x m") + store);
-  declare_param("C", model_.C.data(), static_cast<int>(model_.C.size()), "", false,
-                std::string("output matrix, p x n") + store);
-  declare_param("D", model_.D.data(), static_cast<int>(model_.D.size()), "", false,
-                std::string("feedthrough matrix, p x m") + store);
-  declare_param("x0", x0_.data(), n, "", false, "initial state");
+  auto values = [](const auto& mat) { return std::vector<double>(mat.data(), mat.data() + mat.size()); };
+  declare_param("A", values(model_.A), "", false, std::string("state matrix, n x n") + store);
+  declare_param("B", values(model_.B), "", false, std::string("input matrix, n x m") + store);
+  declare_param("C", values(model_.C), "", false, std::string("output matrix, p x n") + store);
+  declare_param("D", values(model_.D), "", false, std::string("feedthrough matrix, p x m") + store);
+  declare_param("x0", values(x0_), "", false, "initial state");
   if (update_every > 1) set_update_every(update_every);
 }
 
-void StateSpace::initialize(double* x, double* xd) const {
+void StateSpace::initialize(const BlockContext&, double* x, double* xd) const {
   double* dst = time_ == Time::continuous ? x : xd;
   for (int i = 0; i < model_.num_states(); ++i) dst[i] = x0_(i);
 }
 
-double StateSpace::input(int j) const {
-  return in(in_port_[static_cast<size_t>(j)])[in_elem_[static_cast<size_t>(j)]];
+double StateSpace::input(const BlockContext& c, int j) const {
+  return c.in(in_port_[static_cast<size_t>(j)])[in_elem_[static_cast<size_t>(j)]];
 }
 
-double StateSpace::output_row(int i, const double* x, bool with_d) const {
+double StateSpace::output_row(const BlockContext& c, int i, const double* x, bool with_d) const {
   double y = 0;
   for (int k = 0; k < model_.num_states(); ++k) y += model_.C(i, k) * x[k];
   if (with_d)
     for (int j = 0; j < model_.num_inputs(); ++j)
-      if (model_.D(i, j) != 0.0) y += model_.D(i, j) * input(j);  // only feedthrough inputs
+      if (model_.D(i, j) != 0.0) y += model_.D(i, j) * input(c, j);  // only feedthrough inputs
   return y;
 }
 
-void StateSpace::write_outputs(const double* x, bool direct_phase) {
+void StateSpace::write_outputs(const BlockContext& c, const double* x, bool direct_phase) const {
   for (int i = 0; i < model_.num_outputs(); ++i) {
     const bool direct = row_direct_[static_cast<size_t>(i)] != 0;
     if (direct != direct_phase) continue;
-    out(out_port_[static_cast<size_t>(i)])[out_elem_[static_cast<size_t>(i)]] =
-        output_row(i, x, direct);
+    c.out(out_port_[static_cast<size_t>(i)])[out_elem_[static_cast<size_t>(i)]] =
+        output_row(c, i, x, direct);
   }
 }
 
-void StateSpace::calc_state_outputs(const StepContext& c) {
-  write_outputs(time_ == Time::continuous ? c.x : c.xd, false);
+void StateSpace::calc_state_outputs(const BlockContext& c) const {
+  write_outputs(c, time_ == Time::continuous ? c.x() : c.xd(), false);
 }
 
-void StateSpace::calc_direct_outputs(const StepContext& c) {
-  write_outputs(time_ == Time::continuous ? c.x : c.xd, true);
+void StateSpace::calc_direct_outputs(const BlockContext& c) const {
+  write_outputs(c, time_ == Time::continuous ? c.x() : c.xd(), true);
 }
 
-void StateSpace::linear_step(const double* x, double* dst) const {
+void StateSpace::linear_step(const BlockContext& c, const double* x, double* dst) const {
   const int n = model_.num_states(), m = model_.num_inputs();
   for (int i = 0; i < n; ++i) {
     double v = 0;
     for (int k = 0; k < n; ++k) v += model_.A(i, k) * x[k];
-    for (int j = 0; j < m; ++j) v += model_.B(i, j) * input(j);
+    for (int j = 0; j < m; ++j) v += model_.B(i, j) * input(c, j);
     dst[i] = v;
   }
 }
 
-void StateSpace::calc_derivatives(const StepContext& c, double* xdot) const {
-  if (time_ == Time::continuous) linear_step(c.x, xdot);
+void StateSpace::calc_derivatives(const BlockContext& c, double* xdot) const {
+  if (time_ == Time::continuous) linear_step(c, c.x(), xdot);
 }
 
-void StateSpace::calc_update(const StepContext& c, double* xd_next) const {
-  if (time_ == Time::discrete) linear_step(c.xd, xd_next);
+void StateSpace::calc_update(const BlockContext& c, double* xd_next) const {
+  if (time_ == Time::discrete) linear_step(c, c.xd(), xd_next);
 }
 
 namespace {

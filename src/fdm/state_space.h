@@ -16,6 +16,8 @@
 //            only when its row of D is nonzero, and an input is feedthrough
 //            only when its column of D is nonzero: a loop closed around a
 //            D = 0 model (every airframe model) is not an algebraic loop.
+//            With named ports, a direct output reads only the inputs where
+//            its row of D is nonzero (per-pair feedthrough).
 //   States:  n continuous states (or n discrete states for the discrete
 //            form), named by `state_names` (x1..xn by default); x0 initial.
 //   Params:  A, B, C, D, x0 (column-major storage; not tunable: the ports
@@ -81,26 +83,29 @@ class StateSpace final : public Block {
   const LinearModel& model() const { return model_; }
   Time time() const { return time_; }
 
-  void initialize(double* x, double* xd) const override;
-  void calc_state_outputs(const StepContext& c) override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_derivatives(const StepContext& c, double* xdot) const override;
-  void calc_update(const StepContext& c, double* xd_next) const override;
+  void initialize(const BlockContext& c, double* x, double* xd) const override;
+  void calc_state_outputs(const BlockContext& c) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_derivatives(const BlockContext& c, double* xdot) const override;
+  void calc_update(const BlockContext& c, double* xd_next) const override;
 
  private:
   // Input element j of the model (0..m-1), from its port.
-  double input(int j) const;
+  double input(const BlockContext& c, int j) const;
   // y_i = C_i x (+ D_i u when with_d).
-  double output_row(int i, const double* x, bool with_d) const;
-  void write_outputs(const double* x, bool direct_phase);
+  double output_row(const BlockContext& c, int i, const double* x, bool with_d) const;
+  void write_outputs(const BlockContext& c, const double* x, bool direct_phase) const;
   // A x + B u into dst (derivative or next discrete state).
-  void linear_step(const double* x, double* dst) const;
+  void linear_step(const BlockContext& c, const double* x, double* dst) const;
 
+  // Fixed at load (declared as non-tunable parameters for documentation).
   LinearModel model_;
   Time time_;
   Eigen::VectorXd x0_;
   // Port of each model input/output element, and the element's offset inside it.
-  std::vector<int> in_port_, in_elem_, out_port_, out_elem_;
+  std::vector<InputPort> in_port_;
+  std::vector<OutputPort> out_port_;
+  std::vector<int> in_elem_, out_elem_;
   std::vector<char> row_direct_;  // row i of D is nonzero
 };
 

@@ -1,5 +1,6 @@
 #include "io/csv_recorder.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -25,7 +26,10 @@ CsvRecorder::CsvRecorder(const std::filesystem::path& file, std::vector<Recorded
     throw InputError(SourcePlace{file.string(), 0, 0}, "recording", "a file that can be written",
                      std::strerror(errno));
   size_t width = 1;
-  for (const auto& s : signals_) width += static_cast<size_t>(s.signal.size);
+  for (const auto& s : signals_) {
+    width += static_cast<size_t>(s.signal.size);
+    signals_needed_ = std::max(signals_needed_, static_cast<size_t>(s.signal.offset + s.signal.size));
+  }
   buffer_.resize(std::max(kBufferBytes, 4 * width * kMaxNumberChars));
   write_header();
 }
@@ -45,12 +49,13 @@ void CsvRecorder::write_header() {
   std::fwrite(h.data(), 1, h.size(), file_);
 }
 
-void CsvRecorder::sample(long step_index, double t_s) {
-  if (step_index % every_ == 0) write_row(t_s);
+void CsvRecorder::sample(long step_index, double t_s, std::span<const double> signals) {
+  if (step_index % every_ == 0) write_row(t_s, signals);
 }
 
-void CsvRecorder::write_row(double t_s) {
+void CsvRecorder::write_row(double t_s, std::span<const double> signals) {
   if (!file_) return;
+  PHEAGLE_ASSERT(signals.size() >= signals_needed_);  // a context of the columns' diagram
   size_t width = (1 + signals_.size()) * kMaxNumberChars;
   for (const auto& s : signals_) width += static_cast<size_t>(s.signal.size) * kMaxNumberChars;
   if (used_ + width > buffer_.size()) flush();
@@ -58,9 +63,10 @@ void CsvRecorder::write_row(double t_s) {
   char* end = buffer_.data() + buffer_.size();
   p = std::to_chars(p, end, t_s).ptr;
   for (const auto& s : signals_) {
+    const double* v = signals.data() + s.signal.offset;
     for (int i = 0; i < s.signal.size; ++i) {
       *p++ = ',';
-      p = std::to_chars(p, end, s.signal.data[i]).ptr;
+      p = std::to_chars(p, end, v[i]).ptr;
     }
   }
   *p++ = '\n';

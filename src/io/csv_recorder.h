@@ -5,8 +5,15 @@
 // written in large blocks, so recording every step stays cheap. The file
 // is flushed and closed by close(), by the destructor, and therefore on every
 // exit path of the executive: normal end, an error, Ctrl-C or SIGTERM.
+//
+// Columns are resolved to where their numbers sit in every context of the
+// diagram (SignalSlot offsets into Context::signals), not to one run's
+// pointers: each row reads the context of the Simulation it is handed, so
+// the recorder stays right when the run it observes is restored from a
+// snapshot or replaced by another run of the same diagram.
 #include <cstdio>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,7 +24,7 @@ namespace pheagle {
 
 struct RecordedSignal {
   std::string column;  // header for a scalar; vectors get column[i]
-  SignalRef signal;
+  SignalSlot signal;   // Diagram::find_signal_or_input: offset and size in Context::signals
 };
 
 class CsvRecorder : public StepObserver {
@@ -29,11 +36,16 @@ class CsvRecorder : public StepObserver {
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
 
-  // Appends a row if step_index is due. No allocation.
-  void sample(long step_index, double t_s);
+  // Appends a row if step_index is due, reading the columns from `signals`
+  // (a context's Context::signals, of the diagram the columns were resolved
+  // against). No allocation.
+  void sample(long step_index, double t_s, std::span<const double> signals);
   // Appends a row now, due or not (a recording started mid-flight).
-  void write_row(double t_s);
-  void on_step(const Simulation& sim) override { sample(sim.step_index(), sim.time_s()); }
+  void write_row(double t_s, std::span<const double> signals);
+  void write_row(const Simulation& sim) { write_row(sim.time_s(), sim.context().signals); }
+  void on_step(const Simulation& sim) override {
+    sample(sim.step_index(), sim.time_s(), sim.context().signals);
+  }
   void on_finish(const Simulation& sim) override {
     (void)sim;
     close();
@@ -47,6 +59,7 @@ class CsvRecorder : public StepObserver {
   void write_header();
   std::filesystem::path path_;
   std::vector<RecordedSignal> signals_;
+  size_t signals_needed_ = 0;  // the end of the last column in Context::signals
   int every_;
   std::FILE* file_ = nullptr;
   std::vector<char> buffer_;

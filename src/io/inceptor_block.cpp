@@ -7,59 +7,74 @@
 namespace pheagle {
 
 InceptorBlock::InceptorBlock(std::string type, std::string name, InceptorLimits limits)
-    : Block(std::move(type), std::move(name)), lim_(limits) {
-  declare_input("trim_elevator_rad", 1, "rad", true, "elevator the stick flies about (trim)", true);
-  declare_input("trim_aileron_rad", 1, "rad", true, "aileron the stick flies about (trim)", true);
-  declare_input("trim_rudder_rad", 1, "rad", true, "rudder the pedals fly about (trim)", true);
-  declare_input("trim_throttle", 1, "1", true, "throttle held until the lever moves (trim)", true);
-  declare_output("elevator_rad", 1, "rad", true, "elevator, + trailing edge down (stick forward)");
-  declare_output("aileron_rad", 1, "rad", true, "aileron, + rolls right (stick right)");
-  declare_output("rudder_rad", 1, "rad", true, "rudder, + yaws the nose left (left pedal)");
-  declare_output("throttle", 1, "1", true, "throttle, 0 idle .. 1 full");
-  declare_output("connected_flag", 1, "1", false, "1 while a device delivers samples, 0 while holding");
-  declare_output("stick", 3, "1", false, "normalized pitch (+ forward), roll (+ right), pedals (+ right)");
-  declare_output("sample_seq", 1, "1", false, "sequence number of the inceptor sample in use");
-  declare_output("sample_time_s", 1, "s", false, "monotonic time of that sample's device reading");
-  declare_output("brake", 1, "1", false, "wheel brakes, 0 off .. 1 full");
+    : Block(std::move(type), std::move(name)) {
+  trim_elevator_ = declare_input("trim_elevator_rad", 1, "rad", true, "elevator the stick flies about (trim)", true);
+  trim_aileron_ = declare_input("trim_aileron_rad", 1, "rad", true, "aileron the stick flies about (trim)", true);
+  trim_rudder_ = declare_input("trim_rudder_rad", 1, "rad", true, "rudder the pedals fly about (trim)", true);
+  trim_throttle_ = declare_input("trim_throttle", 1, "1", true, "throttle held until the lever moves (trim)", true);
+  elevator_ = declare_output("elevator_rad", 1, "rad", true, "elevator, + trailing edge down (stick forward)");
+  aileron_ = declare_output("aileron_rad", 1, "rad", true, "aileron, + rolls right (stick right)");
+  rudder_ = declare_output("rudder_rad", 1, "rad", true, "rudder, + yaws the nose left (left pedal)");
+  throttle_ = declare_output("throttle", 1, "1", true, "throttle, 0 idle .. 1 full");
+  connected_ = declare_output("connected_flag", 1, "1", false, "1 while a device delivers samples, 0 while holding");
+  stick_ = declare_output("stick", 3, "1", false, "normalized pitch (+ forward), roll (+ right), pedals (+ right)");
+  seq_ = declare_output("sample_seq", 1, "1", false, "sequence number of the inceptor sample in use");
+  sample_time_ = declare_output("sample_time_s", 1, "s", false, "monotonic time of that sample's device reading");
+  brake_ = declare_output("brake", 1, "1", false, "wheel brakes, 0 off .. 1 full");
+  set_meaning(connected_, OutputMeaning::inceptor_connected);
+  set_meaning(stick_, OutputMeaning::inceptor_stick);
+  set_meaning(sample_time_, OutputMeaning::input_sample_time_s);
+  // Each surface reads only its own trim input.
+  set_feedthrough(elevator_, {trim_elevator_});
+  set_feedthrough(aileron_, {trim_aileron_});
+  set_feedthrough(rudder_, {trim_rudder_});
+  set_feedthrough(throttle_, {trim_throttle_});
   for (const char* s : {"stick_elevator", "stick_aileron", "stick_rudder", "lever", "lever_valid",
                         "elevator_trim", "connected", "sample_seq", "sample_time_s", "brake"})
     declare_discrete_state(s, "1");
-  declare_param("elevator_max_rad", &lim_.elevator_max_rad, 1, "rad", true, "elevator at full stick");
-  declare_param("aileron_max_rad", &lim_.aileron_max_rad, 1, "rad", true, "aileron at full stick");
-  declare_param("rudder_max_rad", &lim_.rudder_max_rad, 1, "rad", true, "rudder at full pedal");
-  declare_param("elevator_trim_max_rad", &lim_.elevator_trim_max_rad, 1, "rad", true,
-                "elevator at full trim");
+  elevator_max_ = declare_param("elevator_max_rad", limits.elevator_max_rad, "rad", true, "elevator at full stick");
+  aileron_max_ = declare_param("aileron_max_rad", limits.aileron_max_rad, "rad", true, "aileron at full stick");
+  rudder_max_ = declare_param("rudder_max_rad", limits.rudder_max_rad, "rad", true, "rudder at full pedal");
+  elevator_trim_max_ = declare_param("elevator_trim_max_rad", limits.elevator_trim_max_rad, "rad", true,
+                                     "elevator at full trim");
+  channel_ = declare_host_binding("inceptor");
 }
 
-void InceptorBlock::calc_state_outputs(const StepContext& c) {
-  *out(kConnected) = c.xd[kConn];
-  double* st = out(kStick);
-  st[0] = c.xd[kSe];
-  st[1] = c.xd[kSa];
-  st[2] = c.xd[kSr];
-  *out(kSeq) = c.xd[kSeqState];
-  *out(kSampleTime) = c.xd[kTimeState];
-  *out(kBrake) = c.xd[kBrakeState];
+void InceptorBlock::calc_state_outputs(const BlockContext& c) const {
+  const double* xd = c.xd();
+  *c.out(connected_) = xd[kConn];
+  double* st = c.out(stick_);
+  st[0] = xd[kSe];
+  st[1] = xd[kSa];
+  st[2] = xd[kSr];
+  *c.out(seq_) = xd[kSeqState];
+  *c.out(sample_time_) = xd[kTimeState];
+  *c.out(brake_) = xd[kBrakeState];
 }
 
-void InceptorBlock::calc_direct_outputs(const StepContext& c) {
-  *out(kElevator) = *in(kTrimElevator) + lim_.elevator_max_rad * c.xd[kSe] + lim_.elevator_trim_max_rad * c.xd[kTe];
-  *out(kAileron) = *in(kTrimAileron) + lim_.aileron_max_rad * c.xd[kSa];
-  *out(kRudder) = *in(kTrimRudder) - lim_.rudder_max_rad * c.xd[kSr];
-  *out(kThrottle) = c.xd[kLeverValid] != 0 ? c.xd[kLever] : *in(kTrimThrottle);
+void InceptorBlock::calc_direct_outputs(const BlockContext& c) const {
+  const double* xd = c.xd();
+  *c.out(elevator_) = *c.in(trim_elevator_) + c.param(elevator_max_) * xd[kSe] +
+                      c.param(elevator_trim_max_) * xd[kTe];
+  *c.out(aileron_) = *c.in(trim_aileron_) + c.param(aileron_max_) * xd[kSa];
+  *c.out(rudder_) = *c.in(trim_rudder_) - c.param(rudder_max_) * xd[kSr];
+  *c.out(throttle_) = xd[kLeverValid] != 0 ? xd[kLever] : *c.in(trim_throttle_);
 }
 
-void InceptorBlock::calc_update(const StepContext& c, double* xd_next) const {
-  if (channel_ == nullptr) {
-    for (int i = 0; i < kNumStates; ++i) xd_next[i] = c.xd[i];
+void InceptorBlock::calc_update(const BlockContext& c, double* xd_next) const {
+  const double* xd = c.xd();
+  // Bound by the flight session for this run (null: nothing flies the stick).
+  InceptorChannel* channel = c.host<InceptorChannel>(channel_);
+  if (channel == nullptr) {
+    for (int i = 0; i < kNumStates; ++i) xd_next[i] = xd[i];
     xd_next[kConn] = 0;
     return;
   }
-  const InceptorSample& s = channel_->read();
+  const InceptorSample& s = channel->read();
   const bool finite = std::isfinite(s.elevator) && std::isfinite(s.aileron) && std::isfinite(s.rudder) &&
                       std::isfinite(s.throttle) && std::isfinite(s.elevator_trim) && std::isfinite(s.brake);
   if (!s.connected || !finite) {  // hold the last controls, say so
-    for (int i = 0; i < kNumStates; ++i) xd_next[i] = c.xd[i];
+    for (int i = 0; i < kNumStates; ++i) xd_next[i] = xd[i];
     xd_next[kConn] = 0;
     return;
   }

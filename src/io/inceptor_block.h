@@ -30,8 +30,11 @@
 //   Parameters (tunable; "feel" settings the instructor may change):
 //     elevator_max_rad (25 deg), aileron_max_rad (15 deg), rudder_max_rad
 //     (20 deg), elevator_trim_max_rad (10 deg)
-// The channel is bound by whoever runs the flight (sim/flight_session.h);
-// an unbound block holds centre and reports connected_flag 0.
+//   Host binding "inceptor": the InceptorChannel samples come from. The
+//   block itself is never told: the flight session binds the channel to
+//   each run, Simulation::bind_host(slot, channel) for every slot of
+//   Diagram::host_bindings("inceptor") (app/flight_session.h). An unbound
+//   block holds centre and reports connected_flag 0.
 #include <string>
 
 #include "io/inceptor_channel.h"
@@ -47,21 +50,18 @@ struct InceptorLimits {
 class InceptorBlock final : public Block {
  public:
   InceptorBlock(std::string type, std::string name, InceptorLimits limits);
-  // Between steps (before the run): where samples come from; null unbinds.
-  void bind(InceptorChannel* channel) { channel_ = channel; }
-  bool bound() const { return channel_ != nullptr; }
 
-  void calc_state_outputs(const StepContext& c) override;
-  void calc_direct_outputs(const StepContext& c) override;
-  void calc_update(const StepContext& c, double* xd_next) const override;
+  void calc_state_outputs(const BlockContext& c) const override;
+  void calc_direct_outputs(const BlockContext& c) const override;
+  void calc_update(const BlockContext& c, double* xd_next) const override;
 
-  enum Input { kTrimElevator, kTrimAileron, kTrimRudder, kTrimThrottle };
-  enum Output { kElevator, kAileron, kRudder, kThrottle, kConnected, kStick, kSeq, kSampleTime, kBrake };
   enum State { kSe, kSa, kSr, kLever, kLeverValid, kTe, kConn, kSeqState, kTimeState, kBrakeState, kNumStates };
 
  private:
-  InceptorLimits lim_;
-  InceptorChannel* channel_ = nullptr;
+  InputPort trim_elevator_, trim_aileron_, trim_rudder_, trim_throttle_;
+  OutputPort elevator_, aileron_, rudder_, throttle_, connected_, stick_, seq_, sample_time_, brake_;
+  Param elevator_max_, aileron_max_, rudder_max_, elevator_trim_max_;
+  HostBinding channel_;  // "inceptor": bound per run by the flight session (see above)
 };
 
 BlockType joystick_block_type();

@@ -24,7 +24,7 @@ void SwitchableRecorder::start_recording(const Simulation& sim) {
   file_ = p.string();
   // The instant the instructor pressed record is the first row, whatever
   // the row rate's phase.
-  current_->write_row(sim.time_s());
+  current_->write_row(sim);
   rows_ = current_->rows();
 }
 

@@ -1,6 +1,7 @@
 #include "sim/block_registry.h"
 
 #include <algorithm>
+#include <system_error>
 
 #include "sim/input_error.h"
 
@@ -24,6 +25,20 @@ std::vector<const BlockType*> BlockRegistry::all() const {
   std::stable_sort(out.begin(), out.end(),
                    [](const BlockType* a, const BlockType* b) { return a->category < b->category; });
   return out;
+}
+
+std::optional<std::filesystem::path> find_model_file(const std::filesystem::path& name, const LoadContext& load) {
+  std::error_code ec;
+  auto found = [&](const std::filesystem::path& p) { return std::filesystem::exists(p, ec); };
+  if (name.is_relative())
+    for (const auto& dir : {load.aircraft_dir, load.scenario_dir})
+      if (!dir.empty() && found(dir / name)) return dir / name;
+  if (found(name)) return name;
+#ifdef PHEAGLE_SOURCE_DIR
+  const std::filesystem::path own = std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft" / name;
+  if (load.aircraft_dir.empty() && name.is_relative() && found(own)) return own;
+#endif
+  return std::nullopt;
 }
 
 }  // namespace pheagle

@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,12 @@ struct LoadContext {
   std::filesystem::path aircraft_dir;   // the project's aircraft/ folder
   double dt_s = 0.01;                   // the base step
 };
+
+// A model file a scenario or a block names (a SAD, an included model): in
+// the aircraft folder, then beside the scenario, then as written; when the
+// LoadContext names no aircraft folder (help, tests), the project's own
+// aircraft/ too. The one look-up, so every file is found the same way.
+std::optional<std::filesystem::path> find_model_file(const std::filesystem::path& name, const LoadContext& load);
 
 using BlockMaker =
     std::function<std::unique_ptr<Block>(const std::string& name, const Config& params,
@@ -45,8 +52,5 @@ class BlockRegistry {
  private:
   std::map<std::string, BlockType, std::less<>> types_;
 };
-
-// The registry with every block of the program (sim/all_blocks.cpp).
-const BlockRegistry& all_blocks();
 
 }  // namespace pheagle

@@ -74,6 +74,7 @@ RunReport run_simulation(Simulation& sim, std::span<StepObserver* const> observe
     }
     if (!sim.step()) {
       r.frozen = true;
+      r.frozen_reason = sim.frozen_reason();
       break;
     }
     for (auto* o : observers) o->on_step(sim);
@@ -110,7 +111,7 @@ std::string describe(const RunReport& r) {
   if (r.lateness_max_us > 0 || r.overruns > 0)
     s += fmt::format("; overruns {}, lateness p50 {:.0f} us p99 {:.0f} us max {:.0f} us{}", r.overruns,
                      r.lateness_p50_us, r.lateness_p99_us, r.lateness_max_us, r.fifo ? " (SCHED_FIFO)" : "");
-  if (r.frozen) s += "; FROZEN: the state went non-finite (last good state kept)";
+  if (r.frozen) s += "; FROZEN: " + r.frozen_reason + " went non-finite (the last good state is kept)";
   if (r.stopped_by_signal) s += fmt::format("; stopped by signal {}", r.stopped_by_signal);
   return s;
 }

@@ -41,6 +41,7 @@ struct RunReport {
   double lateness_p50_us = 0, lateness_p99_us = 0, lateness_max_us = 0;
   double drift_ms = 0;        // wall clock at the end minus the last deadline
   bool frozen = false;        // a non-finite state stopped the run
+  std::string frozen_reason;  // what went non-finite (Simulation::frozen_reason)
   int stopped_by_signal = 0;  // SIGINT / SIGTERM number, 0 when not
   bool fifo = false;          // real time ran at SCHED_FIFO
 };

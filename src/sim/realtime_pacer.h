@@ -1,6 +1,6 @@
 #pragma once
 // Pacing a periodic loop to absolute deadlines, shared by the batch/real-time
-// executive (sim/executive.h) and the flight loop (sim/flight_session.h).
+// executive (sim/executive.h) and the flight loop (app/flight_session.h).
 //
 // Tick k is due at anchor + sum of periods; each period is dt / time_scale
 // at the moment it is scheduled, so a time-scale change takes effect from

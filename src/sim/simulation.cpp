@@ -1,51 +1,82 @@
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace pheagle {
 
-Simulation::Simulation(std::unique_ptr<Diagram> diagram, SolverKind solver)
-    : diagram_(std::move(diagram)),
-      solver_(solver, diagram_->num_continuous_states()),
-      dt_s_(diagram_->dt_s()),
-      f_(static_cast<size_t>(diagram_->num_continuous_states()), 0.0),
-      x_good_(static_cast<size_t>(diagram_->num_continuous_states()), 0.0) {}
+Simulation::Simulation(std::shared_ptr<const Diagram> diagram, SolverKind solver, std::uint64_t seed)
+    : diagram_(std::move(diagram)), solver_(solver), dt_s_(diagram_->dt_s()), c_(diagram_->make_context(seed)) {}
 
 void Simulation::initialize() {
-  diagram_->initialize();
-  step_index_ = 0;
-  frozen_ = false;
-  solver_.reset();
+  diagram_->initialize(*c_);
+  c_->step_index = 0;
+  c_->frozen = false;
+  c_->frozen_state = -1;
+  c_->history_valid = false;
   reevaluate();
 }
 
-void Simulation::reevaluate() {
-  diagram_->evaluate(time_s(), diagram_->x().data(), f_.data(), true);
+void Simulation::reevaluate() { diagram_->evaluate(*c_, time_s(), c_->x.data(), c_->f.data(), true); }
+
+SignalRef Simulation::ref(const SignalSlot& s) const {
+  return SignalRef{c_->signals.data() + s.offset, s.size, s.unit, s.name};
+}
+
+void Simulation::set_param(std::string_view block, std::string_view param, std::span<const double> values) {
+  diagram_->set_param(*c_, block, param, values);
+}
+
+// Everything a step changes, so a failed step can be undone whole.
+void Simulation::save_guard() {
+  Context::Guard& g = c_->guard;
+  std::copy(c_->x.begin(), c_->x.end(), g.x.begin());
+  std::copy(c_->xd.begin(), c_->xd.end(), g.xd.begin());
+  std::copy(c_->xd_next.begin(), c_->xd_next.end(), g.xd_next.begin());
+  std::copy(c_->f.begin(), c_->f.end(), g.f.begin());
+  std::copy(c_->f_prev.begin(), c_->f_prev.end(), g.f_prev.begin());
+  std::copy(c_->random.begin(), c_->random.end(), g.random.begin());
+  g.history_valid = c_->history_valid;
+}
+
+void Simulation::undo_step() {
+  const Context::Guard& g = c_->guard;
+  std::copy(g.x.begin(), g.x.end(), c_->x.begin());
+  std::copy(g.xd.begin(), g.xd.end(), c_->xd.begin());
+  std::copy(g.xd_next.begin(), g.xd_next.end(), c_->xd_next.begin());
+  std::copy(g.f_prev.begin(), g.f_prev.end(), c_->f_prev.begin());
+  std::copy(g.random.begin(), g.random.end(), c_->random.begin());
+  c_->history_valid = g.history_valid;
+  // The outputs (and caches) of the last good state; f is that state's.
+  reevaluate();
+  std::copy(g.f.begin(), g.f.end(), c_->f.begin());
 }
 
 bool Simulation::step() {
-  if (frozen_) return false;
-  double* x = diagram_->x().data();
-  const size_t n = f_.size();
-  if (n) std::memcpy(x_good_.data(), x, n * sizeof(double));
+  Context& c = *c_;
+  if (c.frozen) return false;
+  save_guard();
   const double t = time_s();
-  diagram_->update_discrete(t, step_index_);
-  solver_.step(*diagram_, t, dt_s_, x, f_.data());
-  diagram_->commit_discrete(step_index_ + 1);
-  diagram_->project(x);
-  ++step_index_;
-  bool finite = true;
-  for (size_t i = 0; i < n; ++i) finite &= std::isfinite(x[i]);
+  diagram_->update_discrete(c, t, c.step_index);
+  bool finite = solver_.step(*diagram_, c, t, dt_s_);
+  int bad_state = -1;
   if (finite) {
-    diagram_->evaluate(time_s(), x, f_.data(), true);
-    for (size_t i = 0; i < n; ++i) finite &= std::isfinite(f_[i]);
+    diagram_->commit_discrete(c, c.step_index + 1);
+    diagram_->project(c.x.data());
+    for (size_t i = 0; i < c.x.size() && bad_state < 0; ++i)
+      if (!std::isfinite(c.x[i])) bad_state = static_cast<int>(i);
+    finite = bad_state < 0;
+  }
+  if (finite) {
+    ++c.step_index;
+    reevaluate();
+    finite = std::all_of(c.f.begin(), c.f.end(), [](double v) { return std::isfinite(v); });
+    if (!finite) --c.step_index;
   }
   if (!finite) {
-    if (n) std::memcpy(x, x_good_.data(), n * sizeof(double));
-    --step_index_;
-    frozen_ = true;
-    diagram_->evaluate(time_s(), x, f_.data(), true);
+    undo_step();
+    c.frozen = true;
+    c.frozen_state = bad_state;
     return false;
   }
   return true;
@@ -57,26 +88,22 @@ bool Simulation::run_until(double t_s) {
   return true;
 }
 
-Simulation::State Simulation::save() const {
-  State s;
-  s.x.assign(diagram_->x().begin(), diagram_->x().end());
-  s.xd.assign(diagram_->xd().begin(), diagram_->xd().end());
-  s.xd_pending.assign(diagram_->xd_pending().begin(), diagram_->xd_pending().end());
-  s.solver_history = solver_.history();
-  s.solver_history_valid = solver_.has_history();
-  s.step_index = step_index_;
+std::string Simulation::frozen_reason() const {
+  if (!c_->frozen) return "";
+  if (c_->frozen_state >= 0)
+    return "state '" + diagram_->continuous_state_names()[static_cast<size_t>(c_->frozen_state)] + "'";
+  return "a non-finite derivative";
+}
+
+std::unique_ptr<Context> Simulation::save() const {
+  auto s = diagram_->make_context(c_->seed);
+  s->copy_run_from(*c_);
   return s;
 }
 
-void Simulation::restore(const State& s) {
-  PHEAGLE_ASSERT(s.x.size() == f_.size());
-  PHEAGLE_ASSERT(static_cast<int>(s.xd.size()) == diagram_->num_discrete_states());
-  std::copy(s.x.begin(), s.x.end(), diagram_->x().begin());
-  std::copy(s.xd.begin(), s.xd.end(), diagram_->xd().begin());
-  if (s.xd_pending.size() == s.xd.size()) std::copy(s.xd_pending.begin(), s.xd_pending.end(), diagram_->xd_pending().begin());
-  solver_.set_history(s.solver_history, s.solver_history_valid);
-  step_index_ = s.step_index;
-  frozen_ = false;
+void Simulation::restore(const Context& s) {
+  c_->copy_run_from(s);
+  diagram_->refresh_derived(*c_);
   reevaluate();
 }
 

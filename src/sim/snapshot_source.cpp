@@ -35,15 +35,15 @@ constexpr Binding kBindings[] = {
 SnapshotSource::SnapshotSource(const Diagram& diagram, const std::string& vehicle,
                                const std::string& air) {
   if (const Block* a = diagram.find_block(air); a && a->output_index("sound_speed_fps") >= 0)
-    sound_speed_fps_ = diagram.find_signal(air + ".sound_speed_fps").data;
+    sound_speed_offset_ = diagram.find_signal(air + ".sound_speed_fps").offset;
   const Block* b = diagram.find_block(vehicle);
   if (!b) return;
   for (const auto& bind : kBindings) {
     const bool is_output = b->output_index(bind.port) >= 0;
     if (!is_output && b->input_index(bind.port) < 0) continue;
-    const SignalRef s = diagram.find_signal_or_input(vehicle + "." + bind.port);
+    const SignalSlot s = diagram.find_signal_or_input(vehicle + "." + bind.port);
     if (bind.element >= s.size) continue;
-    fields_.push_back(Field{s.data + bind.element, bind.target, bind.element});
+    fields_.push_back(Field{s.offset + bind.element, bind.target, bind.element});
     if (bind.target == &VehicleSnapshot::q0) has_attitude_ = true;
   }
 }
@@ -51,8 +51,10 @@ SnapshotSource::SnapshotSource(const Diagram& diagram, const std::string& vehicl
 void SnapshotSource::fill(const Simulation& sim, VehicleSnapshot* s) const {
   s->time_s = sim.time_s();
   s->frozen = sim.frozen();
-  for (const auto& f : fields_) s->*(f.target) = *f.source;
-  if (sound_speed_fps_ && *sound_speed_fps_ > 0) s->mach = s->vt_fps / *sound_speed_fps_;
+  const double* signals = sim.context().signals.data();
+  for (const auto& f : fields_) s->*(f.target) = signals[f.offset];
+  if (sound_speed_offset_ >= 0 && signals[sound_speed_offset_] > 0)
+    s->mach = s->vt_fps / signals[sound_speed_offset_];
 }
 
 }  // namespace pheagle

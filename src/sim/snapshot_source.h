@@ -3,7 +3,8 @@
 // outputs by their standard names (the 6-DOF and the kinematics block use
 // the same ones, so a linear model flies in the renderer too) and the
 // control inputs as the aircraft sees them. Signals a model lacks keep
-// their defaults. Pointers are resolved once; fill() copies numbers only.
+// their defaults. Signal offsets are resolved once (they are the same in
+// every context of the diagram); fill() copies numbers only.
 #include <string>
 #include <vector>
 
@@ -24,12 +25,12 @@ class SnapshotSource {
 
  private:
   struct Field {
-    const double* source;
+    int offset;  // in Context::signals
     double VehicleSnapshot::*target;
     int element;
   };
   std::vector<Field> fields_;
-  const double* sound_speed_fps_ = nullptr;
+  int sound_speed_offset_ = -1;
   bool has_attitude_ = false;
 };
 

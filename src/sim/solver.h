@@ -1,43 +1,38 @@
 #pragma once
 // Fixed-step integration of every continuous state of a diagram. The solver
-// is a strategy: changing it touches no block.
+// is a strategy: changing it touches no block, and it keeps nothing of its
+// own (history and stage scratch live in the Context, so one solver serves
+// any number of runs).
 //   euler: x += dt f(t, x)                                  order 1
 //   ab2:   x += dt (3/2 f_n - 1/2 f_{n-1}), Heun first step   order 2
 //   rk4:   classical Runge-Kutta                             order 4
-// f_n at (t_n, x_n) is passed in: the Simulation has it from the major
+// f_n at (t_n, x_n) is c.f on entry: the Simulation has it from the major
 // evaluation of the step, so no solver spends an extra evaluation on it.
+#include <optional>
 #include <string_view>
-#include <vector>
 
 namespace pheagle {
 
 class Diagram;
+class Context;
 
 enum class SolverKind { euler, ab2, rk4 };
-SolverKind parse_solver_kind(std::string_view name);  // throws std::invalid_argument
+std::optional<SolverKind> parse_solver_kind(std::string_view name);  // nullopt when unknown
 const char* to_string(SolverKind kind);
 
 class Solver {
  public:
-  Solver(SolverKind kind, int num_states);
+  explicit Solver(SolverKind kind) : kind_(kind) {}
   SolverKind kind() const { return kind_; }
 
-  // Advances x from t to t + dt. f_n = f(t, x) on entry. On return the
-  // diagram was last evaluated at a stage, not at the new state.
-  void step(Diagram& diagram, double t_s, double dt_s, double* x, const double* f_n);
-  // Forgets multistep history (after reset, restore or reposition).
-  void reset() { have_history_ = false; }
-
-  // Multistep history, for snapshots.
-  const std::vector<double>& history() const { return f_prev_; }
-  bool has_history() const { return have_history_; }
-  void set_history(const std::vector<double>& f_prev, bool valid);
+  // Advances c.x from t to t + dt. False as soon as a stage's derivative is
+  // not finite (the step is then abandoned: the caller restores it), so a
+  // non-finite state never reaches a block's table look-up in a later stage.
+  // On return the diagram was last evaluated at a stage, not at the new state.
+  bool step(const Diagram& diagram, Context& c, double t_s, double dt_s) const;
 
  private:
   SolverKind kind_;
-  int n_;
-  std::vector<double> k2_, k3_, k4_, xs_, f_prev_;
-  bool have_history_ = false;
 };
 
 }  // namespace pheagle

@@ -7,16 +7,41 @@ namespace pheagle {
 
 CsvReplay::CsvReplay(std::string name, CsvSeries series, CsvReplayOptions options,
                      std::string unit)
-    : Block("csv_replay", std::move(name)),
-      series_(std::move(series)),
-      cursor_(series_, options.interpolation, options.before, options.after),
-      start_s_(options.start_s) {
+    : Block("csv_replay", std::move(name)), series_(std::move(series)), options_(options) {
+  PHEAGLE_ASSERT(!series_.t_s.empty() && series_.t_s.size() == series_.y.size());
   y_ = declare_output("y", 1, std::move(unit), false, "the replayed column at t - start_s");
-  declare_param("start_s", &start_s_, 1, "s", true,
-                "time at which the file's time 0 plays (shifts the whole record)");
+  start_s_ = declare_param("start_s", options.start_s, "s", true,
+                           "time at which the file's time 0 plays (shifts the whole record)");
+  cursor_ = declare_cache(1);
 }
 
-void CsvReplay::calc_state_outputs(const StepContext& c) { out(y_)[0] = value_at(c.t_s); }
+// The playback of SeriesCursor::at (sources/csv_series.h), with the cursor
+// passed in: the block is shared by every run, the cursor is a run's.
+double CsvReplay::at(double tau_s, std::size_t& i) const {
+  const std::vector<double>& t = series_.t_s;
+  const std::vector<double>& y = series_.y;
+  const std::size_t n = t.size();
+  if (tau_s < t.front()) return options_.before == Outside::hold ? y.front() : 0.0;
+  if (tau_s > t.back()) return options_.after == Outside::hold ? y.back() : 0.0;
+  if (tau_s == t.back()) return y.back();
+  // Now t_0 <= tau < t_n-1, so n >= 2 and some i in [0, n-2] has t_i <= tau < t_i+1.
+  if (i + 1 >= n) i = 0;  // a cursor from a fresh context is 0; anything else is a valid i
+  while (tau_s >= t[i + 1]) ++i;
+  while (tau_s < t[i]) --i;
+  PHEAGLE_ASSERT(i + 1 < n);
+  if (options_.interpolation == Interpolation::hold) return y[i];
+  const double f = (tau_s - t[i]) / (t[i + 1] - t[i]);
+  return y[i] + (y[i + 1] - y[i]) * f;
+}
+
+void CsvReplay::calc_state_outputs(const BlockContext& c) const {
+  // The index is kept as a double (a context's cache holds doubles): exact
+  // for any row count a file can have.
+  double* cursor = c.cache(cursor_);
+  std::size_t i = static_cast<std::size_t>(cursor[0]);
+  c.out(y_)[0] = at(c.t_s() - c.param(start_s_), i);
+  cursor[0] = static_cast<double>(i);
+}
 
 std::unique_ptr<CsvReplay> make_csv_replay(const std::string& name, const Config& params,
                                            const LoadContext& load, const std::string& unit) {

@@ -27,6 +27,10 @@
 // The file is read and checked once, when the block is made; bad files,
 // missing columns, decreasing times and non-numeric cells are InputErrors
 // naming the CSV file, line and column.
+// The series is shared by every run; the search cursor (the interval of the
+// last look-up, so a forward step costs O(1)) is per run, in a cache slot of
+// the context, so N contexts replay the same file on N threads.
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -49,16 +53,18 @@ class CsvReplay final : public Block {
   CsvReplay(std::string name, CsvSeries series, CsvReplayOptions options, std::string unit);
 
   const CsvSeries& series() const { return series_; }
-  // The value at t (moves the cursor; not for use inside another block's hook).
-  double value_at(double t_s) { return cursor_.at(t_s - start_s_); }
 
-  void calc_state_outputs(const StepContext& c) override;
+  void calc_state_outputs(const BlockContext& c) const override;
 
  private:
-  CsvSeries series_;  // before cursor_, which refers to it
-  SeriesCursor cursor_;
-  double start_s_ = 0;
-  int y_ = -1;
+  // The series at tau (file time), walking from interval *i (updated).
+  double at(double tau_s, std::size_t& i) const;
+
+  CsvSeries series_;
+  CsvReplayOptions options_;  // options_.start_s is only the value at load: see start_s_
+  OutputPort y_;
+  Param start_s_;
+  CacheSlot cursor_;  // [0]: i of the interval [t_i, t_i+1) of the last look-up
 };
 
 // Builds from the scenario keys above; `unit` is the output unit.

@@ -1,83 +1,95 @@
 #include "sources/shape_source.h"
 
-#include <functional>
-
 #include "sources/shape_config.h"
 
 namespace pheagle {
 
 namespace {
 
-// Declares each number of a shape as a block parameter, with the key name it
-// was read from. Called once, after shapes_ has its final size.
-class ParamDeclarer {
- public:
-  ParamDeclarer(std::string prefix, std::string unit,
-                std::function<void(std::string, double*, std::string, bool, std::string)> declare)
-      : prefix_(std::move(prefix)), unit_(std::move(unit)), declare_(std::move(declare)) {}
+// One number of a shape as a block parameter: the key name it was read
+// from, its unit, whether it may change while flying.
+enum class NumberUnit { time, output, rate_of_output, radps, rad };
+struct Number {
+  const char* key;
+  NumberUnit unit;
+  bool tunable;
+  const char* doc;
+  bool adds_to_output = false;  // offset, a constant's value: y moves by exactly this
+};
 
+constexpr Number time_key(const char* key, const char* doc) { return {key, NumberUnit::time, false, doc}; }
+constexpr Number amplitude(const char* doc) { return {"amplitude", NumberUnit::output, true, doc}; }
+constexpr Number kOffset{"offset", NumberUnit::output, true, "added to the output at all times", true};
+
+std::string unit_of(NumberUnit u, const std::string& output_unit) {
+  switch (u) {
+    case NumberUnit::time: return "s";
+    case NumberUnit::output: return output_unit;
+    case NumberUnit::rate_of_output: return per_second(output_unit);
+    case NumberUnit::radps: return "rad/s";
+    case NumberUnit::rad: return "rad";
+  }
+  return output_unit;
+}
+
+// Calls f(number, field) for every number of a shape, always in the same
+// order: the constructor declares the parameters in it, and an evaluation
+// fills a copy of the shape from the context in it. Allocates nothing.
+template <class F>
+struct NumberVisitor {
+  F& f;
   void operator()(StepShape& s) const {
-    time("at_s", &s.at_s, "time of the step");
-    amplitude(&s.amplitude, "size of the step");
-    offset(&s.offset);
+    f(time_key("at_s", "time of the step"), s.at_s);
+    f(amplitude("size of the step"), s.amplitude);
+    f(kOffset, s.offset);
   }
   void operator()(PulseShape& s) const {
-    time("start_s", &s.start_s, "time the pulse starts");
-    time("end_s", &s.end_s, "time the pulse ends (start_s + width_s when given a width)");
-    amplitude(&s.amplitude, "height of the pulse");
-    offset(&s.offset);
+    f(time_key("start_s", "time the pulse starts"), s.start_s);
+    f(time_key("end_s", "time the pulse ends (start_s + width_s when given a width)"), s.end_s);
+    f(amplitude("height of the pulse"), s.amplitude);
+    f(kOffset, s.offset);
   }
   void operator()(DoubletShape& s) const {
-    time("start_s", &s.start_s, "time the doublet starts");
-    time("width_s", &s.width_s, "duration of each half");
-    amplitude(&s.amplitude, "first half +amplitude, second half -amplitude");
-    offset(&s.offset);
+    f(time_key("start_s", "time the doublet starts"), s.start_s);
+    f(time_key("width_s", "duration of each half"), s.width_s);
+    f(amplitude("first half +amplitude, second half -amplitude"), s.amplitude);
+    f(kOffset, s.offset);
   }
   void operator()(RampShape& s) const {
-    time("start_s", &s.start_s, "time the ramp starts");
-    declare("slope", &s.slope_per_s, per_second(unit_), true,
-            "rate of the ramp (amplitude / (end_s - start_s) when given an amplitude)");
-    time("end_s", &s.end_s, "time the ramp stops (inf: never)");
-    offset(&s.offset);
+    f(time_key("start_s", "time the ramp starts"), s.start_s);
+    f(Number{"slope", NumberUnit::rate_of_output, true,
+             "rate of the ramp (amplitude / (end_s - start_s) when given an amplitude)"},
+      s.slope_per_s);
+    f(time_key("end_s", "time the ramp stops (inf: never)"), s.end_s);
+    f(kOffset, s.offset);
   }
   void operator()(SineShape& s) const {
-    amplitude(&s.amplitude, "amplitude of the sine");
-    declare("w_radps", &s.w_radps, "rad/s", false, "frequency");
-    declare("phase_rad", &s.phase_rad, "rad", false, "phase at start_s");
-    time("start_s", &s.start_s, "time the sine starts");
-    time("end_s", &s.end_s, "time the sine stops (start_s + cycles 2 pi / w; inf: never)");
-    offset(&s.offset);
+    f(amplitude("amplitude of the sine"), s.amplitude);
+    f(Number{"w_radps", NumberUnit::radps, false, "frequency"}, s.w_radps);
+    f(Number{"phase_rad", NumberUnit::rad, false, "phase at start_s"}, s.phase_rad);
+    f(time_key("start_s", "time the sine starts"), s.start_s);
+    f(time_key("end_s", "time the sine stops (start_s + cycles 2 pi / w; inf: never)"), s.end_s);
+    f(kOffset, s.offset);
   }
   void operator()(ChirpShape& s) const {
-    time("start_s", &s.start_s, "time the sweep starts");
-    time("duration_s", &s.duration_s, "length of the sweep T");
-    declare("w0_radps", &s.w0_radps, "rad/s", false, "frequency at start_s");
-    declare("w1_radps", &s.w1_radps, "rad/s", false, "frequency at start_s + duration_s");
-    amplitude(&s.amplitude, "amplitude of the sweep");
-    time("fade_in_s", &s.fade_in_s, "raised-cosine fade-in length");
-    time("fade_out_s", &s.fade_out_s, "raised-cosine fade-out length");
-    offset(&s.offset);
+    f(time_key("start_s", "time the sweep starts"), s.start_s);
+    f(time_key("duration_s", "length of the sweep T"), s.duration_s);
+    f(Number{"w0_radps", NumberUnit::radps, false, "frequency at start_s"}, s.w0_radps);
+    f(Number{"w1_radps", NumberUnit::radps, false, "frequency at start_s + duration_s"}, s.w1_radps);
+    f(amplitude("amplitude of the sweep"), s.amplitude);
+    f(time_key("fade_in_s", "raised-cosine fade-in length"), s.fade_in_s);
+    f(time_key("fade_out_s", "raised-cosine fade-out length"), s.fade_out_s);
+    f(kOffset, s.offset);
   }
   void operator()(ConstantShape& s) const {
-    declare("value", &s.value, unit_, true, "the output");
+    f(Number{"value", NumberUnit::output, true, "the output", true}, s.value);
   }
-
- private:
-  void declare(const std::string& key, double* v, const std::string& unit, bool tunable,
-               const std::string& doc) const {
-    declare_(prefix_ + key, v, unit, tunable, doc);
-  }
-  void time(const std::string& key, double* v, const std::string& doc) const {
-    declare(key, v, "s", false, doc);
-  }
-  void amplitude(double* v, const std::string& doc) const {
-    declare("amplitude", v, unit_, true, doc);
-  }
-  void offset(double* v) const { declare("offset", v, unit_, true, "added to the output at all times"); }
-
-  std::string prefix_, unit_;
-  std::function<void(std::string, double*, std::string, bool, std::string)> declare_;
 };
+
+template <class F>
+void for_each_number(Shape& shape, F&& f) {
+  std::visit(NumberVisitor<F>{f}, shape);
+}
 
 }  // namespace
 
@@ -89,19 +101,31 @@ ShapeSource::ShapeSource(std::string type, std::string name, std::vector<Labelle
   for (auto& s : shapes) shapes_.push_back(std::move(s.shape));
   y_ = declare_output("y", 1, unit, false,
                       shapes_.size() == 1 ? "the canned input" : "the sum of the shapes");
+  Param perturbation;
   for (size_t i = 0; i < shapes_.size(); ++i) {
-    const std::string& label = shapes[i].label;
-    ParamDeclarer declarer(label.empty() ? "" : label + ".", unit,
-                           [this](std::string n, double* v, std::string u, bool tunable,
-                                  std::string doc) {
-                             declare_param(std::move(n), v, 1, std::move(u), tunable,
-                                           std::move(doc));
-                           });
-    std::visit(declarer, shapes_[i]);
+    const std::string prefix = shapes[i].label.empty() ? "" : shapes[i].label + ".";
+    for_each_number(shapes_[i], [&](const Number& n, double& v) {
+      const Param p = declare_param(prefix + n.key, v, unit_of(n.unit, unit), n.tunable, n.doc);
+      params_.push_back(p);
+      if (n.adds_to_output && perturbation.index < 0) perturbation = p;  // the first shape's
+    });
   }
+  PHEAGLE_ASSERT(perturbation.index >= 0);  // every shape has an offset or is a constant
+  set_perturbation_param(perturbation);
 }
 
-void ShapeSource::calc_state_outputs(const StepContext& c) { out(y_)[0] = value_at(c.t_s); }
+void ShapeSource::calc_state_outputs(const BlockContext& c) const {
+  // Each shape is copied (a few doubles, on the stack) and its numbers taken
+  // from this context, so a live-tuned amplitude applies to this run only.
+  const Param* p = params_.data();
+  double y = 0;
+  for (const Shape& at_load : shapes_) {
+    Shape s = at_load;
+    for_each_number(s, [&](const Number&, double& v) { v = c.param(*p++); });
+    y += evaluate(s, c.t_s());
+  }
+  c.out(y_)[0] = y;
+}
 
 std::string read_output_unit(const Config& params) { return params.string("unit", ""); }
 

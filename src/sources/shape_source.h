@@ -22,6 +22,10 @@
 //   times and frequencies (at_s, start_s, end_s, width_s, duration_s,
 //   w_radps, phase_rad, w0_radps, w1_radps, fade_in_s, fade_out_s): fixed
 //   at load. A pulse given width_s, or a sine given cycles, declares its end_s.
+// The values live in each run's context: at every evaluation the block
+// copies its shapes and fills their numbers from the context's parameters.
+// The perturbation parameter (what adds exactly to y, for linearization and
+// trim) is the first shape's `offset`, or its `value` for a constant.
 //
 // Scenario keys: the shape's keys (shape_config.h) and `unit`; a sum has
 // `unit` and `shapes`, a table of labelled shape tables each with a `shape`
@@ -48,14 +52,17 @@ class ShapeSource final : public Block {
   // `type` is the block type ("step", ..., "shape_sum"); `unit` is y's unit.
   ShapeSource(std::string type, std::string name, std::vector<Labelled> shapes, std::string unit);
 
+  // The shapes with their parameters at load (a run's live values are in its context).
   std::span<const Shape> shapes() const { return shapes_; }
   double value_at(double t_s) const { return evaluate_sum(shapes_, t_s); }
 
-  void calc_state_outputs(const StepContext& c) override;
+  void calc_state_outputs(const BlockContext& c) const override;
 
  private:
-  std::vector<Shape> shapes_;  // never resized after construction: params point into it
-  int y_ = -1;
+  std::vector<Shape> shapes_;  // at load; copied and filled from the context when evaluated
+  // One per number of every shape, in the order for_each_number visits them.
+  std::vector<Param> params_;
+  OutputPort y_;
 };
 
 // The `unit` key of a source's table ("" when absent): y's unit, and the unit

@@ -4,23 +4,16 @@
 
 #include <spdlog/spdlog.h>
 
-#include "io/inceptor_block.h"
-#include "io/scenario_recording.h"
-#include "io/switchable_recorder.h"
+#include "app/flight_assembly.h"
 #include "sim/input_error.h"
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/snapshot_source.h"
 
 namespace pheagle {
 
 // Everything one flight owns, built before the previous one is gone.
-struct FlightDirector::Flight {
+struct FlightDirector::Flight : AssembledFlight {
   FlightRequest request;
-  Scenario scenario;
-  std::filesystem::path out;
-  std::unique_ptr<Simulation> sim;
-  std::unique_ptr<FlightSession> session;
-  std::unique_ptr<SwitchableRecorder> recorder;
   std::unique_ptr<SnapshotSource> source;
   std::vector<SignalRef> charts;
   std::vector<std::string> chart_names;
@@ -40,42 +33,29 @@ std::string FlightDirector::flying() const {
 std::unique_ptr<FlightDirector::Flight> FlightDirector::prepare(const FlightRequest& r, int index) {
   auto f = std::make_unique<Flight>();
   f->request = r;
-  std::vector<ScenarioOverride> overrides;
-  for (const auto& s : r.overrides) overrides.push_back(parse_override(s));
-  f->scenario = load_scenario(r.file, overrides);
-  Scenario& sc = f->scenario;
   const std::string stem = std::filesystem::path(r.file).stem().string();
   // The first flight goes where --out says; later ones beside it, by name.
-  f->out = opt_.out_dir.empty() ? std::filesystem::path("runs") / stem
-           : index == 0         ? opt_.out_dir
-                                : opt_.out_dir / stem;
-  std::filesystem::create_directories(f->out);
-  std::ofstream(f->out / "scenario.toml") << "# The scenario as flown: " << r.file << "\n" << sc.config.to_toml() << "\n";
-
-  f->sim = std::make_unique<Simulation>(std::move(sc.diagram), sc.solver);
-  f->sim->initialize();
-  f->session = std::make_unique<FlightSession>(*f->sim, "aircraft", &commands_);
-  if (!sc.record.columns.empty()) {
-    // Flights after the first keep the files earlier flights wrote.
-    f->recorder = std::make_unique<SwitchableRecorder>(f->out / sc.record.file, recorded_signals(f->sim->diagram(), sc.record),
-                                                       record_every_steps(sc.record, sc.dt_s, r.file), index > 0);
-    f->session->add_observer(f->recorder.get());
-    f->session->set_recording(f->recorder.get());
-  }
+  FlightAssemblyOptions o;
+  o.out = opt_.out_dir.empty() ? std::filesystem::path("runs") / stem
+          : index == 0         ? opt_.out_dir
+                               : opt_.out_dir / stem;
+  o.keep_existing_files = index > 0;  // flights after the first keep the files earlier flights wrote
+  o.commands = &commands_;
+  assemble_flight(*f, r.file, r.overrides, o);
+  const Scenario& sc = f->scenario;
   f->chart_names = opt_.charts;
   if (f->chart_names.empty()) {
-    for (const char* n : {"aircraft.theta_rad", "aircraft.q_radps", "aircraft.alt_ft", "aircraft.nz_g"})
-      if (f->sim->diagram().has_signal(n)) f->chart_names.push_back(n);
+    for (const char* port : {".theta_rad", ".q_radps", ".alt_ft", ".nz_g"})
+      if (f->sim->diagram().has_signal(sc.vehicle + port)) f->chart_names.push_back(sc.vehicle + port);
   }
   if (f->chart_names.size() > static_cast<std::size_t>(FlyFrame::kMaxCharts)) f->chart_names.resize(FlyFrame::kMaxCharts);
-  for (const auto& n : f->chart_names) f->charts.push_back(f->sim->diagram().find_signal_or_input(n));
-  for (const auto& b : f->sim->diagram().blocks())
-    if (dynamic_cast<const InceptorBlock*>(b.get())) {
-      f->stick = f->sim->signal(b->name() + ".stick").data;
-      f->connected = f->sim->signal(b->name() + ".connected_flag").data;
-      break;
-    }
-  f->source = std::make_unique<SnapshotSource>(f->sim->diagram(), "aircraft");
+  for (const auto& n : f->chart_names) f->charts.push_back(f->sim->signal_or_input(n));
+  // The pilot's stick and its connection, for the panel: the first inceptor's.
+  const Diagram& d = f->sim->diagram();
+  if (const auto s = d.outputs_meaning(OutputMeaning::inceptor_stick); !s.empty()) f->stick = f->sim->ref(s[0]).data;
+  if (const auto s = d.outputs_meaning(OutputMeaning::inceptor_connected); !s.empty())
+    f->connected = f->sim->ref(s[0]).data;
+  f->source = std::make_unique<SnapshotSource>(d, sc.vehicle);
   return f;
 }
 
@@ -86,14 +66,18 @@ FlightInfo FlightDirector::info_for(const Flight& f) const {
   const Diagram& d = f.sim->diagram();
   for (const auto& b : d.blocks())
     for (const auto& p : b->params())
-      if (p.tunable) info.params.push_back({b->name(), p.name, p.unit, p.doc, std::vector<double>(p.value, p.value + p.size)});
+      if (p.tunable) {
+        const std::span<const double> now = f.sim->param(b->name(), p.name);
+        info.params.push_back({b->name(), p.name, p.unit, p.doc, std::vector<double>(now.begin(), now.end())});
+      }
   info.chart_names = f.chart_names;
   if (d.find_block("throttle")) info.throttle_trim = f.sim->signal("throttle.y").data[0];
   info.has_trim = f.scenario.trim.has_value();
   if (info.has_trim) {
-    info.trim_alt_ft = f.sim->signal("aircraft.alt_ft").data[0];
-    info.trim_vt_fps = f.sim->signal("aircraft.vt_fps").data[0];
-    info.heading_deg = f.sim->signal("aircraft.psi_rad").data[0] * 180 / 3.14159265358979323846;
+    const std::string& v = f.scenario.vehicle;
+    info.trim_alt_ft = f.sim->signal(v + ".alt_ft").data[0];
+    info.trim_vt_fps = f.sim->signal(v + ".vt_fps").data[0];
+    info.heading_deg = f.sim->signal(v + ".psi_rad").data[0] * 180 / 3.14159265358979323846;
   }
   info.can_record = f.recorder != nullptr;
   return info;

@@ -1,7 +1,7 @@
 #pragma once
 // `pheagle fly` in a window: one window for a sequence of flights. The
-// director loads a scenario (sim/scenario.h), builds its simulation, flight
-// loop (sim/flight_session.h) and recorder (io/switchable_recorder.h), tells
+// director loads a scenario (app/scenario.h), builds its simulation, flight
+// loop (app/flight_session.h) and recorder (io/switchable_recorder.h), tells
 // the window what the panel needs of it (FlightInfo), and flies it on the
 // calling thread, which becomes the sim thread. When the instructor chooses
 // another flight (aircraft, model level, start, or trim and start), the
@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/flight_session.h"
+#include "app/flight_session.h"
 #include "ui/fly_window.h"
 
 namespace pheagle {

@@ -5,7 +5,7 @@
 // data, published latest-wins (io/inceptor_channel.h's LatestValue).
 #include <array>
 
-#include "sim/flight_session.h"
+#include "app/flight_session.h"
 #include "sim/vehicle_snapshot.h"
 
 namespace pheagle {

@@ -15,7 +15,7 @@
 #include "io/desktop_inceptors.h"
 #include "io/mouse_source.h"
 #include "render/frame_pacer.h"
-#include "render/frame_renderer.h"
+#include "view/frame_renderer.h"
 #include "render/png_io.h"
 #include "render/sdl_window_context.h"
 #include "render/view_presets.h"

@@ -42,7 +42,7 @@
 #include "io/keyboard_source.h"
 #include "io/mouse_source.h"
 #include "sim/command_queue.h"
-#include "sim/flight_catalog.h"
+#include "app/flight_catalog.h"
 #include "ui/fly_frame.h"
 #include "ui/stick_frame_latency.h"
 

@@ -7,9 +7,9 @@
 
 #include "analysis/linearize_report.h"
 #include "analysis/linearize_sixdof.h"
+#include "app/scenario.h"
 #include "fdm/atmosphere_us76.h"
 #include "fdm/sixdof_block.h"
-#include "sim/scenario.h"
 #include "sim/simulation.h"
 
 namespace pheagle::analysis {
@@ -54,9 +54,10 @@ TEST(LinearizeDiagram, RecoversTheMatricesOfALinearDiagram) {
   Scenario sc = load_scenario_text(kLinearScenario, "linear.toml", ".");
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
-  const std::vector<double> x_before(sim.diagram().x().begin(), sim.diagram().x().end());
-  const DiagramLinearization l =
-      linearize_diagram(sim.diagram(), {{"de", "de_rad"}, {"dt", ""}}, {"plant.y1", "plant.y2", "k.y"});
+  const std::vector<double> x_before(sim.x().begin(), sim.x().end());
+  const std::unique_ptr<Context> before = sim.save();
+  const DiagramLinearization l = linearize_diagram(sim.diagram(), sim.context(), {{"de", "de_rad"}, {"dt", ""}},
+                                                   {"plant.y1", "plant.y2", "k.y"});
   const LinearModel& m = l.model;
   const Eigen::MatrixXd a = mat({{-1, 2, 0}, {-3, -0.5, 1}, {0, 0, -4}});
   const Eigen::MatrixXd b = mat({{2.5, 0}, {0, 0.3}, {5.0, -1}});  // column 1 times the gain
@@ -68,17 +69,20 @@ TEST(LinearizeDiagram, RecoversTheMatricesOfALinearDiagram) {
   EXPECT_LT((m.D - d).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_EQ(m.state_names, (std::vector<std::string>{"plant.x1", "plant.x2", "plant.x3"}));
   EXPECT_EQ(m.input_names, (std::vector<std::string>{"de_rad", "dt"}));
-  // Left as found: state and the sources' values (the step's offset 0.2).
-  EXPECT_EQ(std::vector<double>(sim.diagram().x().begin(), sim.diagram().x().end()), x_before);
+  // Left as found: state and the sources' values (the step's offset 0.2);
+  // the work was done on a scratch context, the given one is untouched.
+  EXPECT_EQ(std::vector<double>(sim.x().begin(), sim.x().end()), x_before);
   EXPECT_DOUBLE_EQ(sim.signal("de.y").data[0], 0.2);
   EXPECT_DOUBLE_EQ(sim.signal("dt.y").data[0], 0.5);
+  EXPECT_TRUE(sim.context().same_run_as(*before));
 }
 
 TEST(LinearizeDiagram, TomlModelFliesAndLinearizesToTheSameMatrices) {
   Scenario sc = load_scenario_text(kLinearScenario, "linear.toml", ".");
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
-  const LinearModel m = linearize_diagram(sim.diagram(), {{"de", "de_rad"}, {"dt", "dt"}}, {"plant.y1", "plant.y2"}).model;
+  const LinearModel m =
+      linearize_diagram(sim.diagram(), sim.context(), {{"de", "de_rad"}, {"dt", "dt"}}, {"plant.y1", "plant.y2"}).model;
   const std::string body = state_space_toml(m, "round trip\nsecond line");
   EXPECT_EQ(body.rfind("# round trip\n# second line\n", 0), 0u);
   // Indent the block table under [blocks.lin] and fly it from two constants.
@@ -88,7 +92,8 @@ TEST(LinearizeDiagram, TomlModelFliesAndLinearizesToTheSameMatrices) {
   Scenario sc2 = load_scenario_text(scenario, "lin.toml", ".");
   Simulation sim2(std::move(sc2.diagram), sc2.solver);
   sim2.initialize();
-  const LinearModel m2 = linearize_diagram(sim2.diagram(), {{"u1", ""}, {"u2", ""}}, {"lin.y1", "lin.y2"}).model;
+  const LinearModel m2 =
+      linearize_diagram(sim2.diagram(), sim2.context(), {{"u1", ""}, {"u2", ""}}, {"lin.y1", "lin.y2"}).model;
   EXPECT_LT((m2.A - m.A).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_LT((m2.B - m.B).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_LT((m2.C - m.C).cwiseAbs().maxCoeff(), 1e-8);
@@ -101,7 +106,7 @@ TEST(LinearizeDiagram, RefusesWhatItCannotPerturbOrRead) {
   sim.initialize();
   auto message = [&](const std::vector<DiagramInput>& in, const std::vector<std::string>& out) {
     try {
-      linearize_diagram(sim.diagram(), in, out);
+      linearize_diagram(sim.diagram(), sim.context(), in, out);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -139,7 +144,7 @@ TEST(LinearizeDiagram, SixdofScenarioMatchesThePureFunctionRoute) {
   const auto* block = dynamic_cast<const SixDofBlock*>(sim.diagram().find_block("aircraft"));
   ASSERT_NE(block, nullptr);
   const LinearModel pure = linearize_sixdof(block->model(), trim);
-  const LinearModel dia = linearize_diagram(sim.diagram(),
+  const LinearModel dia = linearize_diagram(sim.diagram(), sim.context(),
                                             {{"elevator", "elevator_rad"}, {"aileron", "aileron_rad"},
                                              {"rudder", "rudder_rad"}, {"throttle", "throttle"}},
                                             {"aircraft.q_radps", "aircraft.alpha_rad"})

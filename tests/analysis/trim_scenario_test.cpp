@@ -1,12 +1,12 @@
 // [trim] in a scenario: the loader trims the 6-DOF in the scenario's own
 // atmosphere, starts it there, and puts the trim under every control.
-#include "fdm/trim_scenario.h"
+#include "app/trim_scenario.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 #include "sim/units.h"
 
@@ -64,7 +64,7 @@ rudder = { type = "constant", value = "0.5 deg" }
 )");
   const double de0 = sig(sim, "elevator.y");
   const double dt0 = sig(sim, "throttle.y");
-  EXPECT_EQ(sim.diagram().find_input("aircraft.elevator_rad").data[0], de0);
+  EXPECT_EQ(sim.input("aircraft.elevator_rad").data[0], de0);
   EXPECT_NE(de0, 0.0);
   EXPECT_GT(dt0, 0.0);
   EXPECT_LT(dt0, 1.0);

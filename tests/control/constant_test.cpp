@@ -24,6 +24,13 @@ TEST(Constant, HasNoInputs) {
   EXPECT_FALSE(b->outputs()[0].direct);
 }
 
+TEST(Constant, ValueIsThePerturbationParameter) {
+  // It adds exactly to y: linearization and trim move the signal through it.
+  auto b = make_block("constant", "c", "value = [1.0, 2.0]\n");
+  EXPECT_GE(b->param_index("value"), 0);
+  EXPECT_EQ(b->perturbation_param(), b->param_index("value"));
+}
+
 TEST(Constant, BadInput) {
   EXPECT_LOAD_ERROR("constant", "unit = \"rad\"\n", 1, "value", "array of numbers", "nothing");
   EXPECT_LOAD_ERROR("constant", "value = []\n", 1, "value", "non-empty", "[]");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sim/block.h"
+#include "app/all_blocks.h"
 #include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
@@ -25,15 +26,16 @@ class FunctionSource final : public Block {
  public:
   FunctionSource(std::string name, std::function<double(double)> f, int size = 1)
       : Block("test_function", std::move(name)), f_(std::move(f)), n_(size) {
-    declare_output("y", n_, "", false, "f(t)");
+    y_ = declare_output("y", n_, "", false, "f(t)");
   }
-  void calc_state_outputs(const StepContext& c) override {
-    for (int i = 0; i < n_; ++i) out(0)[i] = f_(c.t_s) * (i + 1);
+  void calc_state_outputs(const BlockContext& c) const override {
+    for (int i = 0; i < n_; ++i) c.out(y_)[i] = f_(c.t_s()) * (i + 1);
   }
 
  private:
   std::function<double(double)> f_;
   int n_;
+  OutputPort y_;
 };
 
 inline std::unique_ptr<Block> make_block(const std::string& type, const std::string& name,
@@ -91,7 +93,7 @@ struct Rig {
   }
   double y(const std::string& signal, int i = 0) const { return sim->signal(signal).data[i]; }
   void set(const std::string& block, const std::string& param, std::vector<double> v) {
-    sim->diagram().set_param(block, param, v);
+    sim->set_param(block, param, v);
     sim->reevaluate();
   }
 

@@ -27,8 +27,8 @@ TEST(DeadBand, WidthIsCentredAndInUnits) {
     sim.step();
   }
   auto b = make_block("dead_band", "d", "start = \"-2 deg\"\nend = \"4 deg\"\nunit = \"rad\"\n");
-  EXPECT_NEAR(*b->params()[0].value, -2.0 * M_PI / 180.0, 1e-16);
-  EXPECT_NEAR(*b->params()[1].value, 4.0 * M_PI / 180.0, 1e-16);
+  EXPECT_NEAR(b->params()[0].initial[0], -2.0 * M_PI / 180.0, 1e-16);
+  EXPECT_NEAR(b->params()[1].initial[0], 4.0 * M_PI / 180.0, 1e-16);
 }
 
 TEST(DeadBand, BadInput) {

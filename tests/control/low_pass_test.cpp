@@ -100,8 +100,7 @@ TEST(LowPass, LiveTimeConstantIsHeldAtHalfTheStep) {
   rig.connect("lp", "u", "step.y");
   Simulation& sim = rig.build();
   rig.set("lp", "tau_s", {1e-6});
-  Block* b = sim.diagram().find_block("lp");
-  EXPECT_EQ(*b->params()[static_cast<size_t>(b->param_index("tau_s"))].value, 0.005);
+  EXPECT_EQ(sim.param("lp", "tau_s")[0], 0.005);
   ASSERT_TRUE(sim.run_until(1.0));  // stable: does not freeze on a non-finite state
   EXPECT_NEAR(rig.y("lp.y"), 1.0, 1e-9);
 }

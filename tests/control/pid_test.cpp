@@ -83,7 +83,7 @@ Windup run_windup(double kb) {
   Windup w;
   sim.run_until(5.0);
   const int io = sim.diagram().continuous_offset(*sim.diagram().find_block("pid"));
-  w.i_at_5 = sim.diagram().x()[static_cast<size_t>(io)];
+  w.i_at_5 = sim.x()[static_cast<size_t>(io)];
   rig.set("ref", "value", {0.5});
   // Once the command is inside its limits the loop is linear: with dy = y - 0.5,
   // di = i - 0.5: dy' = -3 dy + di, di' = -2 dy (poles -1, -2), so

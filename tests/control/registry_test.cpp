@@ -2,6 +2,7 @@
 // ports and parameters (what `pheagle help TYPE` prints).
 #include <gtest/gtest.h>
 
+#include "app/all_blocks.h"
 #include "control_test_util.h"
 
 namespace pheagle::test {

@@ -73,8 +73,7 @@ TEST(TransportDelay, LiveChangeUsesTheHistoryAndIsClamped) {
     sim.step();
   }
   rig.set("d", "delay_s", {5.0});  // beyond max_delay_s: held at 0.3
-  Block* b = sim.diagram().find_block("d");
-  EXPECT_EQ(*b->params()[static_cast<size_t>(b->param_index("delay_s"))].value, 0.3);
+  EXPECT_EQ(sim.param("d", "delay_s")[0], 0.3);
   EXPECT_EQ(rig.y("d.y"), f(tk(150 - 30)));
   rig.set("d", "delay_s", {0.0});  // not feedthrough: at least one sample
   EXPECT_EQ(rig.y("d.y"), f(tk(149)));
@@ -105,10 +104,10 @@ TEST(TransportDelay, SnapshotCarriesTheHistory) {
   rig.connect("d", "u", "src.y");
   Simulation& sim = rig.build();
   sim.run_until(0.5);
-  const Simulation::State snap = sim.save();
+  const auto snap = sim.save();
   sim.run_until(0.8);
   const double later = rig.y("d.y");
-  sim.restore(snap);
+  sim.restore(*snap);
   EXPECT_EQ(rig.y("d.y"), f(tk(30)));
   sim.run_until(0.8);
   EXPECT_EQ(rig.y("d.y"), later);

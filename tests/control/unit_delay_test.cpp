@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "control_test_util.h"
-#include "sim/scenario.h"
+#include "app/scenario.h"
 
 namespace pheagle::test {
 namespace {

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "sim/block_registry.h"
+#include "app/all_blocks.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
 #include "sim/input_error.h"
@@ -20,12 +20,13 @@ class Constant final : public Block {
  public:
   Constant(std::string name, double value, std::string unit)
       : Block("test_constant", std::move(name)), value_(value) {
-    declare_output("y", 1, std::move(unit), false, "the value");
+    y_ = declare_output("y", 1, std::move(unit), false, "the value");
   }
-  void calc_state_outputs(const StepContext&) override { out(0)[0] = value_; }
+  void calc_state_outputs(const BlockContext& c) const override { c.out(y_)[0] = value_; }
 
  private:
   double value_;
+  OutputPort y_;
 };
 
 std::unique_ptr<Block> make(const std::string& toml) {
@@ -39,7 +40,10 @@ std::unique_ptr<Block> make(const std::string& toml) {
 
 struct Probe {
   std::unique_ptr<Diagram> diagram;
-  double at(const std::string& port) const { return diagram->find_signal("atm." + port).data[0]; }
+  std::unique_ptr<Context> context;
+  double at(const std::string& port) const {
+    return context->signals[static_cast<size_t>(diagram->find_signal("atm." + port).offset)];
+  }
 };
 
 Probe evaluate(const std::string& toml, double alt_ft) {
@@ -47,9 +51,10 @@ Probe evaluate(const std::string& toml, double alt_ft) {
   b.add(make(toml));
   b.add(std::make_unique<Constant>("alt", alt_ft, "ft"));
   b.connect("atm", "alt_ft", "alt.y");
-  Probe p{b.build(0.01)};
-  p.diagram->initialize();
-  p.diagram->evaluate_outputs(0, p.diagram->x().data(), true);
+  Probe p{b.build(0.01), nullptr};
+  p.context = p.diagram->make_context();
+  p.diagram->initialize(*p.context);
+  p.diagram->evaluate_outputs(*p.context, 0, p.context->x.data(), true);
   return p;
 }
 

@@ -22,11 +22,11 @@
 #include <string>
 #include <vector>
 
+#include "app/all_blocks.h"
+#include "app/scenario.h"
 #include "fdm/sad_file.h"
-#include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/input_error.h"
-#include "sim/scenario.h"
 #include "sim/simulation.h"
 #include "sim/units.h"
 #include "support/allocation_counter.h"
@@ -428,6 +428,10 @@ TEST(GroundContact, AHardArrivalLatchesTheCrashFlagAndAGentleOneDoesNot) {
   EXPECT_GT(deepest, 1.0);                       // beyond crash_depth_ft
   EXPECT_LT(f.at("gear.compression_ft", 1), 1.0);  // back up on its legs ...
   EXPECT_EQ(f.at("gear.crashed_flag"), 1.0);       // ... and still reported
+  // A flight finds the flag by its declared meaning (and pauses itself).
+  const std::vector<SignalSlot> crash = f.sim->diagram().outputs_meaning(OutputMeaning::crashed_flag);
+  ASSERT_EQ(crash.size(), 1u);
+  EXPECT_EQ(crash[0].name, "gear.crashed_flag");
   f.sim->initialize();                             // reset clears the latch
   EXPECT_EQ(f.at("gear.crashed_flag"), 0.0);
 

@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "app/scenario.h"
 #include "helicopter_quasi_steady_model.h"
-#include "sim/scenario.h"
 #include "support/doublet_tracking.h"
 #include "support/mfcs_closed_loop.h"
 #include "sim/simulation.h"
@@ -39,14 +39,13 @@ Scenario load(const std::string& file, const std::vector<ScenarioOverride>& o = 
   return load_scenario(fs::path(PHEAGLE_SOURCE_DIR) / "scenarios" / file, o);
 }
 
-// A parameter of a loaded block (column-major, as the block stores it).
+// A parameter of a loaded block at load (column-major, as the block declares it).
 std::vector<double> param(const Scenario& s, const std::string& block, const std::string& name) {
   const Block* b = s.diagram->find_block(block);
   EXPECT_NE(b, nullptr) << block;
   const int i = b->param_index(name);
   EXPECT_GE(i, 0) << block << "." << name;
-  const ParamInfo& p = b->params()[static_cast<size_t>(i)];
-  return std::vector<double>(p.value, p.value + p.size);
+  return b->params()[static_cast<size_t>(i)].initial;
 }
 
 struct Model {

@@ -6,9 +6,10 @@
 
 #include <cmath>
 #include <functional>
+#include <span>
 
+#include "app/all_blocks.h"
 #include "fdm/actuator.h"
-#include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
 #include "sim/simulation.h"
@@ -21,12 +22,13 @@ class TestSignal final : public Block {
  public:
   TestSignal(std::string name, std::function<double(double)> f)
       : Block("test_signal", std::move(name)), f_(std::move(f)) {
-    declare_output("y", 1, "", false, "f(t)");
+    y_ = declare_output("y", 1, "", false, "f(t)");
   }
-  void calc_state_outputs(const StepContext& c) override { out(0)[0] = f_(c.t_s); }
+  void calc_state_outputs(const BlockContext& c) const override { c.out(y_)[0] = f_(c.t_s()); }
 
  private:
   std::function<double(double)> f_;
+  OutputPort y_;
 };
 
 std::unique_ptr<Block> make(const std::string& toml) {
@@ -93,6 +95,22 @@ TEST(LinearActuator, SaturatesExactlyAtThePositionLimitAndLeavesWithoutWindup) {
   ASSERT_TRUE(sim->run_until(1.1));
   // 0.1 s after the drop: 25 - 60 * 0.1 (the first step after t = 1 s starts the ramp).
   EXPECT_NEAR(sim->signal("act.pos").data[0], 19.0, 1e-9);
+}
+
+TEST(LinearActuator, LiveLimitsActWithinTheTravelAtLoad) {
+  // A live max narrows the travel (the output and the push stop there); one
+  // beyond the travel at load is clamped to it (the projection after each
+  // step knows only that travel).
+  auto sim = run(make(kServo), [](double) { return 40.0; }, 0.001, SolverKind::euler);
+  const double narrow = 10.0, wide = 30.0;
+  sim->set_param("act", "max", std::span<const double>(&narrow, 1));
+  ASSERT_TRUE(sim->run_until(0.5));
+  EXPECT_EQ(sim->signal("act.pos").data[0], 10.0);
+  EXPECT_EQ(sim->signal("act.rate").data[0], 0.0);
+  sim->set_param("act", "max", std::span<const double>(&wide, 1));
+  EXPECT_EQ(sim->param("act", "max")[0], 25.0);
+  ASSERT_TRUE(sim->run_until(1.0));
+  EXPECT_EQ(sim->signal("act.pos").data[0], 25.0);
 }
 
 TEST(LinearActuator, SmallCommandsAreAFirstOrderLag) {

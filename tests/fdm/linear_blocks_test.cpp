@@ -2,7 +2,7 @@
 // help prints, reads every key of it, and documents every port and parameter.
 #include <gtest/gtest.h>
 
-#include "sim/block_registry.h"
+#include "app/all_blocks.h"
 #include "sim/config.h"
 
 namespace pheagle {

@@ -8,8 +8,8 @@
 #include <functional>
 #include <numbers>
 
+#include "app/all_blocks.h"
 #include "fdm/kinematics.h"
-#include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
 #include "sim/simulation.h"
@@ -24,12 +24,13 @@ class TestSignal final : public Block {
  public:
   TestSignal(std::string name, std::function<double(double)> f)
       : Block("test_signal", std::move(name)), f_(std::move(f)) {
-    declare_output("y", 1, "", false, "f(t)");
+    y_ = declare_output("y", 1, "", false, "f(t)");
   }
-  void calc_state_outputs(const StepContext& c) override { out(0)[0] = f_(c.t_s); }
+  void calc_state_outputs(const BlockContext& c) const override { c.out(y_)[0] = f_(c.t_s()); }
 
  private:
   std::function<double(double)> f_;
+  OutputPort y_;
 };
 
 std::unique_ptr<Block> make(const std::string& toml) {
@@ -173,7 +174,7 @@ TEST(LinearKinematics, QuaternionStaysUnitUnderTumbling) {
                              q.data[3] * q.data[3]);
   EXPECT_NEAR(n, 1.0, 1e-12);
   // The state itself is projected back onto |q| = 1 after each step.
-  const auto x = sim->diagram().x();
+  const auto x = sim->x();
   EXPECT_NEAR(std::sqrt(x[3] * x[3] + x[4] * x[4] + x[5] * x[5] + x[6] * x[6]), 1.0, 1e-12);
   // Speed is conserved by any rotation: |v_ned| = V.
   EXPECT_NEAR(std::hypot(sig(*sim, "vnorth_fps"), sig(*sim, "veast_fps"), sig(*sim, "vdown_fps")), 100.0, 1e-9);

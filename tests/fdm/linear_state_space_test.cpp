@@ -9,8 +9,8 @@
 #include <vector>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "app/all_blocks.h"
 #include "fdm/state_space.h"
-#include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
 #include "sim/simulation.h"
@@ -23,25 +23,28 @@ class TestSignal final : public Block {
  public:
   TestSignal(std::string name, std::function<double(double)> f)
       : Block("test_signal", std::move(name)), f_(std::move(f)) {
-    declare_output("y", 1, "", false, "f(t)");
+    y_ = declare_output("y", 1, "", false, "f(t)");
   }
-  void calc_state_outputs(const StepContext& c) override { out(0)[0] = f_(c.t_s); }
+  void calc_state_outputs(const BlockContext& c) const override { c.out(y_)[0] = f_(c.t_s()); }
 
  private:
   std::function<double(double)> f_;
+  OutputPort y_;
 };
 
 // y = k u, a direct output (to close loops in tests).
 class TestGain final : public Block {
  public:
   TestGain(std::string name, double k) : Block("test_gain", std::move(name)), k_(k) {
-    declare_input("u", 1, "", true, "in");
-    declare_output("y", 1, "", true, "k u");
+    u_ = declare_input("u", 1, "", true, "in");
+    y_ = declare_output("y", 1, "", true, "k u");
   }
-  void calc_direct_outputs(const StepContext&) override { out(0)[0] = k_ * in(0)[0]; }
+  void calc_direct_outputs(const BlockContext& c) const override { c.out(y_)[0] = k_ * c.in(u_)[0]; }
 
  private:
   double k_;
+  InputPort u_;
+  OutputPort y_;
 };
 
 std::unique_ptr<Block> make(const std::string& type, const std::string& name,

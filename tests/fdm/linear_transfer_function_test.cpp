@@ -10,8 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "app/all_blocks.h"
 #include "fdm/transfer_function.h"
-#include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
 #include "sim/simulation.h"
@@ -23,12 +23,13 @@ class TestSignal final : public Block {
  public:
   TestSignal(std::string name, std::function<double(double)> f)
       : Block("test_signal", std::move(name)), f_(std::move(f)) {
-    declare_output("y", 1, "", false, "f(t)");
+    y_ = declare_output("y", 1, "", false, "f(t)");
   }
-  void calc_state_outputs(const StepContext& c) override { out(0)[0] = f_(c.t_s); }
+  void calc_state_outputs(const BlockContext& c) const override { c.out(y_)[0] = f_(c.t_s()); }
 
  private:
   std::function<double(double)> f_;
+  OutputPort y_;
 };
 
 std::unique_ptr<Block> make(const std::string& type, const std::string& name,

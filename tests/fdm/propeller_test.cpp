@@ -16,10 +16,10 @@
 #include <string>
 #include <tuple>
 
+#include "app/all_blocks.h"
 #include "fdm/atmosphere_us76.h"
 #include "fdm/atmosphere_block.h"
 #include "fdm/sad_file.h"
-#include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
 #include "sim/input_error.h"

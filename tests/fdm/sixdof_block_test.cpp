@@ -2,7 +2,8 @@
 // feedthrough), outputs and derivatives against the pure model, the
 // initial-condition keys and their bad-input checks, and flights through
 // the framework (Diagram + Simulation): straight and level with the
-// atmosphere block for 30 s, a loop with project_state keeping |q| = 1.
+// atmosphere block for 30 s, a loop with the declared quaternion kept at
+// |q| = 1.
 #include "fdm/sixdof_block.h"
 
 #include <gtest/gtest.h>
@@ -15,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/block_registry.h"
+#include "app/all_blocks.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
 #include "sim/input_error.h"
@@ -52,16 +53,17 @@ class Constant final : public Block {
  public:
   Constant(std::string name, std::vector<double> values, std::string unit)
       : Block("test_constant", std::move(name)), values_(std::move(values)) {
-    declare_output("y", static_cast<int>(values_.size()), std::move(unit), false, "the value");
+    y_ = declare_output("y", static_cast<int>(values_.size()), std::move(unit), false, "the value");
   }
   Constant(std::string name, double value, std::string unit)
       : Constant(std::move(name), std::vector<double>{value}, std::move(unit)) {}
-  void calc_state_outputs(const StepContext&) override {
-    for (size_t i = 0; i < values_.size(); ++i) out(0)[i] = values_[i];
+  void calc_state_outputs(const BlockContext& c) const override {
+    for (size_t i = 0; i < values_.size(); ++i) c.out(y_)[i] = values_[i];
   }
 
  private:
   std::vector<double> values_;
+  OutputPort y_;
 };
 
 // sixdof + controls (+ atmosphere or a fixed density).
@@ -173,7 +175,7 @@ TEST(SixDofBlock, Topology) {
   const int tp = b->param_index("throttle_thrust_lbf");
   ASSERT_GE(tp, 0);
   EXPECT_TRUE(b->params()[static_cast<size_t>(tp)].tunable);
-  EXPECT_EQ(*b->params()[static_cast<size_t>(tp)].value, 200.0);
+  EXPECT_EQ(b->params()[static_cast<size_t>(tp)].initial, std::vector<double>{200.0});
 }
 
 TEST(SixDofBlock, OutputsAndDerivativesAgreeWithThePureModel) {
@@ -197,7 +199,7 @@ TEST(SixDofBlock, OutputsAndDerivativesAgreeWithThePureModel) {
   EXPECT_NEAR(r.at("ac.qbar_psf"), 0.5 * navion().density_slugft3 * V * V, 1e-9);
 
   const SixDofModel m = SixDofModel::from_sad(navion());
-  const auto& x = r.sim->diagram().x();
+  const auto x = r.sim->x();
   RigidBodyState xs;
   for (int i = 0; i < 13; ++i) xs[i] = x[static_cast<size_t>(i)];
   SixDofInputs in;
@@ -303,7 +305,7 @@ TEST(SixDofBlock, LoopThroughTheFrameworkKeepsAUnitQuaternion) {
     inverted = inverted || std::abs(r.at("ac.phi_rad")) > 170 * kRadPerDeg;
     ASSERT_TRUE(std::isfinite(r.at("ac.psi_rad")) && std::isfinite(r.at("ac.nz_g")));
   }
-  EXPECT_LT(max_norm_error, 1e-12);  // project_state renormalizes after every step
+  EXPECT_LT(max_norm_error, 1e-12);  // the declared quaternion is renormalized after every step
   EXPECT_GT(max_theta, 89 * kRadPerDeg);
   EXPECT_TRUE(inverted);  // over the top: Euler bank 180 deg
 }
@@ -312,10 +314,17 @@ TEST(SixDofBlock, LiveThrottleParameters) {
   Rig r = build("", 0.0, SolverKind::rk4, false);
   const double u0 = r.at("ac.udot_fps2");
   const double values[] = {500.0};
-  r.sim->diagram().set_param("ac", "throttle_trim", std::span<const double>(values, 1));
+  r.sim->set_param("ac", "throttle_trim", std::span<const double>(values, 1));
   r.sim->reevaluate();
   // throttle 1, trim 500: thrust changes by 200 (1 - 500) lbf.
   EXPECT_NEAR(r.at("ac.udot_fps2") - u0, 200.0 * (1 - 500) / (navion().weight_lbf / kG0_fps2), 1e-9);
+  // The value lives in this run's context: the block's model keeps the one
+  // at load, and another context of the same diagram flies that one.
+  const auto& block = dynamic_cast<const SixDofBlock&>(*r.sim->diagram().find_block("ac"));
+  EXPECT_EQ(block.model().throttle_trim, 1.0);
+  EXPECT_EQ(r.sim->param("ac", "throttle_trim")[0], 500.0);
+  const std::unique_ptr<Context> other = r.sim->diagram().make_context();
+  EXPECT_EQ(r.sim->diagram().param(*other, "ac", "throttle_trim")[0], 1.0);
 }
 
 TEST(SixDofBlock, InitialConditionKeys) {

@@ -1,5 +1,6 @@
 // Large-angle flight of the pure 6-DOF with a hand-written RK4 (the test's
-// own integrator, with the renormalization the block's project_state does):
+// own integrator, with the renormalization the framework gives the block's
+// declared quaternion after every step):
 // a full loop and a climb through the vertical, where the 1999 Euler-angle
 // code stopped. Checks: no NaN, unit quaternion, Euler angles continuous
 // wherever they are defined, energy bookkeeping.

@@ -20,14 +20,16 @@ std::vector<std::string> read_lines(const std::filesystem::path& p) {
 
 TEST(CsvRecorder, WritesHeaderAndRowsThatReadBackExactly) {
   const auto path = std::filesystem::temp_directory_path() / "pheagle_rec_test" / "run.csv";
-  double alt[1] = {0};
-  double quat[4] = {1, 0, 0, 0};
+  // A context's signals: a.alt_ft at offset 0, a.quat at 1..4.
+  double signals[5] = {0, 1, 0, 0, 0};
+  double* alt = signals;
+  double* quat = signals + 1;
   {
-    CsvRecorder rec(path, {{"alt_ft", SignalRef{alt, 1, "ft", "a.alt_ft"}}, {"quat", SignalRef{quat, 4, "", "a.quat"}}}, 1);
+    CsvRecorder rec(path, {{"alt_ft", SignalSlot{0, 1, "ft", "a.alt_ft"}}, {"quat", SignalSlot{1, 4, "", "a.quat"}}}, 1);
     for (int k = 0; k < 5; ++k) {
       alt[0] = 1000.0 / 3.0 * k;  // not exactly representable in short decimals
       quat[1] = std::sqrt(2.0) * k;
-      rec.sample(k, 0.01 * k);
+      rec.sample(k, 0.01 * k, signals);
     }
     EXPECT_EQ(rec.rows(), 5);
   }  // destructor closes
@@ -48,8 +50,8 @@ TEST(CsvRecorder, RecordsEveryNthStep) {
   const auto path = std::filesystem::temp_directory_path() / "pheagle_rec_test" / "every.csv";
   double x[1] = {0};
   {
-    CsvRecorder rec(path, {{"x", SignalRef{x, 1, "", "b.x"}}}, 10);
-    for (int k = 0; k < 100; ++k) rec.sample(k, k * 0.01);
+    CsvRecorder rec(path, {{"x", SignalSlot{0, 1, "", "b.x"}}}, 10);
+    for (int k = 0; k < 100; ++k) rec.sample(k, k * 0.01, x);
     rec.close();
     EXPECT_EQ(rec.rows(), 10);
   }
@@ -59,10 +61,10 @@ TEST(CsvRecorder, RecordsEveryNthStep) {
 TEST(CsvRecorder, LargeRunsSpillTheBufferWithoutLosingRows) {
   const auto path = std::filesystem::temp_directory_path() / "pheagle_rec_test" / "big.csv";
   double x[1] = {0};
-  CsvRecorder rec(path, {{"x", SignalRef{x, 1, "", "b.x"}}}, 1);
+  CsvRecorder rec(path, {{"x", SignalSlot{0, 1, "", "b.x"}}}, 1);
   for (int k = 0; k < 100000; ++k) {
     x[0] = k;
-    rec.sample(k, k);
+    rec.sample(k, k, x);
   }
   rec.close();
   const auto lines = read_lines(path);
@@ -71,8 +73,7 @@ TEST(CsvRecorder, LargeRunsSpillTheBufferWithoutLosingRows) {
 }
 
 TEST(CsvRecorder, UnwritablePathIsABadInputError) {
-  double x[1] = {0};
-  EXPECT_THROW(CsvRecorder("/proc/pheagle/run.csv", {{"x", SignalRef{x, 1, "", "b.x"}}}, 1), InputError);
+  EXPECT_THROW(CsvRecorder("/proc/pheagle/run.csv", {{"x", SignalSlot{0, 1, "", "b.x"}}}, 1), InputError);
 }
 
 }  // namespace

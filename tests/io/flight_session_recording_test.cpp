@@ -9,10 +9,10 @@
 #include <fstream>
 
 #include "io/inceptor_channel.h"
-#include "io/scenario_recording.h"
+#include "app/scenario_recording.h"
 #include "io/switchable_recorder.h"
-#include "sim/flight_session.h"
-#include "sim/scenario.h"
+#include "app/flight_session.h"
+#include "app/scenario.h"
 #include "sim/snapshot_source.h"
 #include "support/allocation_counter.h"
 
@@ -30,7 +30,7 @@ struct FlyRig {
     dt_s = sc.dt_s;
     sim = std::make_unique<Simulation>(std::move(sc.diagram), sc.solver);
     sim->initialize();
-    session = std::make_unique<FlightSession>(*sim);
+    session = std::make_unique<FlightSession>(*sim, "aircraft");
     rec = std::make_unique<SwitchableRecorder>(dir / "run.csv", recorded_signals(sim->diagram(), record),
                                                record_every_steps(record, dt_s, "fly_navion.toml"));
   }

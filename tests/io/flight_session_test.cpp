@@ -4,7 +4,7 @@
 // wall clock; and the default fly scenario flown from an SDL virtual
 // joystick, checked against the same flight with a scripted elevator input
 // (a pitch pull, an unplug that holds it, a replug that centres it).
-#include "sim/flight_session.h"
+#include "app/flight_session.h"
 
 #include <SDL.h>
 #include <gtest/gtest.h>
@@ -15,8 +15,8 @@
 #include "io/inceptor_channel.h"
 #include "io/joystick_source.h"
 #include "support/virtual_stick.h"
-#include "fdm/trim_scenario.h"
-#include "sim/scenario.h"
+#include "app/trim_scenario.h"
+#include "app/scenario.h"
 #include "sim/wall_clock.h"
 
 namespace pheagle {
@@ -42,7 +42,7 @@ double x0(const Simulation& s) { return s.signal("integ.y").data[0]; }
 
 TEST(FlightSession, SetParamIsAppliedAtTheNextStepBoundaryExactly) {
   auto sim = integrator_sim();
-  FlightSession f(*sim);
+  FlightSession f(*sim, "aircraft");
   for (int i = 0; i < 10; ++i) ASSERT_TRUE(f.tick());
   EXPECT_NEAR(x0(*sim), 0.10, 1e-12);
   const double five = 5;
@@ -61,7 +61,7 @@ TEST(FlightSession, SetParamIsAppliedAtTheNextStepBoundaryExactly) {
 
 TEST(FlightSession, BadCommandsAreReportedNotApplied) {
   auto sim = integrator_sim();
-  FlightSession f(*sim);
+  FlightSession f(*sim, "aircraft");
   const double v[2] = {1, 2};
   f.commands().push(Command::set_param("nope", "value", std::span<const double>(v, 1)));
   f.commands().push(Command::set_param("integ", "A", std::span<const double>(v, 1)));  // fixed at load
@@ -77,7 +77,7 @@ TEST(FlightSession, BadCommandsAreReportedNotApplied) {
 
 TEST(FlightSession, PauseHoldsTimeButKeepsPublishingAndResetReturnsToTheStart) {
   auto sim = integrator_sim();
-  FlightSession f(*sim);
+  FlightSession f(*sim, "aircraft");
   int published = 0;
   f.set_publisher([&](const Simulation&, const FlightStats&) { ++published; });
   for (int i = 0; i < 20; ++i) f.tick();
@@ -97,7 +97,7 @@ TEST(FlightSession, PauseHoldsTimeButKeepsPublishingAndResetReturnsToTheStart) {
 
 TEST(FlightSession, SnapshotAndRestoreReturnToTheSavedInstant) {
   auto sim = integrator_sim();
-  FlightSession f(*sim);
+  FlightSession f(*sim, "aircraft");
   for (int i = 0; i < 20; ++i) f.tick();
   f.commands().push(Command::snapshot(1));
   for (int i = 0; i < 30; ++i) f.tick();  // snapshot at 20, then 29 steps more
@@ -113,7 +113,7 @@ TEST(FlightSession, SnapshotAndRestoreReturnToTheSavedInstant) {
 
 TEST(FlightSession, RealTimePacingKeepsToTheWallClockAndTimeScale) {
   auto sim = integrator_sim();
-  FlightSession f(*sim);
+  FlightSession f(*sim, "aircraft");
   std::atomic<int> stop{0};
   FlightRunOptions o;
   o.duration_s = 0.5;
@@ -137,7 +137,7 @@ TEST(FlightSession, StickTimingCountsOnlySamplesTakenOnceTheFlightRuns) {
   Scenario sc = load_scenario(kRoot / "scenarios" / "fly_navion.toml");
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
-  FlightSession f(sim);
+  FlightSession f(sim, "aircraft");
   InceptorChannel stick;
   InceptorSample s;
   s.connected = true;
@@ -177,7 +177,7 @@ TEST(FlightSession, RepositionMovesTheNavionAndKeepsItsAttitudeAndAngleOfAttack)
   Scenario sc = load_scenario(kRoot / "scenarios" / "navion_straight_and_level.toml");
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
-  FlightSession f(sim);
+  FlightSession f(sim, "aircraft");
   const double theta = sim.signal("aircraft.theta_rad").data[0];
   const double alpha = sim.signal("aircraft.alpha_rad").data[0];
   f.commands().push(Command::reposition(3000, 200, 90 * kDeg));
@@ -208,7 +208,7 @@ TEST(FlyNavion, JoystickPitchPullUnplugAndReplugMatchTheScriptedFlight) {
   ASSERT_TRUE(sc.trim.has_value());
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
-  FlightSession f(sim);
+  FlightSession f(sim, "aircraft");
   JoystickSourceOptions jo;
   jo.calibration_file = std::filesystem::temp_directory_path() / "pheagle_fly_test_none.toml";
   jo.name_filter = "PhEagle flight test";
@@ -243,7 +243,7 @@ TEST(FlyNavion, JoystickPitchPullUnplugAndReplugMatchTheScriptedFlight) {
   Scenario ref_sc = load_scenario(fly);
   Simulation ref(std::move(ref_sc.diagram), ref_sc.solver);
   ref.initialize();
-  FlightSession rf(ref);
+  FlightSession rf(ref, "aircraft");
   const double trim = ref.signal("elevator.y").data[0];
   EXPECT_DOUBLE_EQ(trim, trim_control_value(*ref_sc.trim, "elevator")) << "the elevator source holds the trim";
   const double pulled = trim + amp;
@@ -278,7 +278,7 @@ void expect_trimmed_start(const char* file, double alt0_ft, double vt_fps, doubl
   Scenario sc = load_scenario(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / file);
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
-  FlightSession f(sim);
+  FlightSession f(sim, "aircraft");
   const double theta0 = sim.signal("aircraft.theta_rad").data[0];
   // Trimmed: the accelerations vanish at the start.
   for (const char* d : {"aircraft.udot_fps2", "aircraft.wdot_fps2", "aircraft.vdot_fps2"})
@@ -292,7 +292,7 @@ void expect_trimmed_start(const char* file, double alt0_ft, double vt_fps, doubl
     EXPECT_NEAR(sim.signal("aircraft.theta_rad").data[0], theta0, 1e-4);
     EXPECT_NEAR(sim.signal("aircraft.q_radps").data[0], 0, 1e-5);
   }
-  const double thr = sim.diagram().find_input("aircraft.throttle").data[0];
+  const double thr = sim.input("aircraft.throttle").data[0];
   EXPECT_GT(thr, 0.0);
   EXPECT_LE(thr, 1.0);
 }

@@ -10,8 +10,8 @@
 #include <numbers>
 
 #include "io/inceptor_channel.h"
-#include "sim/flight_session.h"
-#include "sim/scenario.h"
+#include "app/flight_session.h"
+#include "app/scenario.h"
 
 namespace pheagle {
 namespace {
@@ -22,7 +22,7 @@ TEST(FlyHelicopter, AHeldPullGivesTheCommandedPitchRateAndLettingGoHoldsTheAttit
   Scenario sc = load_scenario(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / "fly_helicopter_35kt.toml");
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
-  FlightSession f(sim);
+  FlightSession f(sim, "aircraft");
   InceptorChannel stick;
   ASSERT_EQ(f.bind_inceptors(&stick, nullptr), 1);
   InceptorSample s;

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "io/inceptor_channel.h"
-#include "sim/flight_session.h"
-#include "sim/scenario.h"
+#include "app/flight_session.h"
+#include "app/scenario.h"
 
 namespace pheagle {
 namespace {
@@ -21,7 +21,7 @@ struct Runway {
     Scenario sc = load_scenario(kRunway, o);
     sim = std::make_unique<Simulation>(std::move(sc.diagram), sc.solver);
     sim->initialize();
-    session = std::make_unique<FlightSession>(*sim);
+    session = std::make_unique<FlightSession>(*sim, "aircraft");
     EXPECT_EQ(session->bind_inceptors(&stick, nullptr), 1);
     s.connected = true;
   }

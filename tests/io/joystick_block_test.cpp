@@ -2,6 +2,7 @@
 // scaled about the wired trim, sampled once per step (a sample published
 // mid-step shows from the next step on), holding on disconnect, and the
 // parameters it refuses.
+#include "app/all_blocks.h"
 #include "io/inceptor_block.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +30,6 @@ std::unique_ptr<Block> make(const std::string& type, const std::string& name, co
 
 struct Rig {
   std::unique_ptr<Simulation> sim;
-  InceptorBlock* stick = nullptr;
   InceptorChannel channel;
   double value(const char* sig) const { return sim->signal(sig).data[0]; }
 };
@@ -37,15 +37,14 @@ struct Rig {
 std::unique_ptr<Rig> rig(const std::string& type = "joystick") {
   auto r = std::make_unique<Rig>();
   DiagramBuilder b;
-  auto stick = make(type, "stick", "elevator_max_rad = \"20 deg\"\naileron_max_rad = \"10 deg\"\nrudder_max_rad = \"5 deg\"\n");
-  r->stick = static_cast<InceptorBlock*>(stick.get());
-  b.add(std::move(stick));
+  b.add(make(type, "stick", "elevator_max_rad = \"20 deg\"\naileron_max_rad = \"10 deg\"\nrudder_max_rad = \"5 deg\"\n"));
   b.add(make("constant", "trim_e", "value = \"-3 deg\"\nunit = \"rad\"\n"));
   b.add(make("constant", "trim_t", "value = 0.6\nunit = \"1\"\n"));
   b.connect("stick", "trim_elevator_rad", "trim_e.y");
   b.connect("stick", "trim_throttle", "trim_t.y");
   r->sim = std::make_unique<Simulation>(b.build(0.01), SolverKind::rk4);
-  r->stick->bind(&r->channel);
+  // As the flight session does: the run, not the block, is given the channel.
+  for (const HostBindingSlot& slot : r->sim->diagram().host_bindings("inceptor")) r->sim->bind_host(slot, &r->channel);
   r->sim->initialize();
   return r;
 }
@@ -123,9 +122,28 @@ TEST(InceptorBlock, FeelParametersAreTunableBetweenSteps) {
   r->channel.publish(s);
   ASSERT_TRUE(r->sim->step());
   const double v = 30 * kDeg;
-  r->sim->diagram().set_param("stick", "elevator_max_rad", std::span<const double>(&v, 1));
+  r->sim->set_param("stick", "elevator_max_rad", std::span<const double>(&v, 1));
   r->sim->reevaluate();
   EXPECT_NEAR(r->value("stick.elevator_rad"), -3 * kDeg + 30 * kDeg, 1e-15);
+}
+
+TEST(InceptorBlock, DeclaresOneInceptorBindingAndUnboundHoldsCentre) {
+  auto r = rig();
+  const auto slots = r->sim->diagram().host_bindings("inceptor");
+  ASSERT_EQ(slots.size(), 1u);
+  EXPECT_EQ(slots[0].block, r->sim->diagram().find_block("stick"));
+  // A second run of the same diagram, never bound: centre stick, not connected.
+  Simulation unbound(r->sim->shared_diagram(), SolverKind::rk4);
+  unbound.initialize();
+  InceptorSample s;
+  s.connected = true;
+  s.elevator = 1;
+  r->channel.publish(s);
+  ASSERT_TRUE(r->sim->step());
+  ASSERT_TRUE(unbound.step());
+  EXPECT_NEAR(r->value("stick.elevator_rad"), -3 * kDeg + 20 * kDeg, 1e-15);
+  EXPECT_DOUBLE_EQ(unbound.signal("stick.elevator_rad").data[0], -3 * kDeg);
+  EXPECT_DOUBLE_EQ(unbound.signal("stick.connected_flag").data[0], 0.0);
 }
 
 TEST(InceptorBlock, RejectsDeflectionLimitsOutsideZeroToSixtyDegrees) {

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 
 namespace pheagle {
@@ -34,7 +34,7 @@ struct Rig {
     sim->initialize();
   }
   ~Rig() { fs::remove_all(dir); }
-  std::vector<RecordedSignal> cols() const { return {{"c_ft", sim->signal("c.y")}}; }
+  std::vector<RecordedSignal> cols() const { return {{"c_ft", sim->diagram().find_signal("c.y")}}; }
   void steps(int n) {
     for (int i = 0; i < n; ++i) {
       sim->step();
@@ -92,6 +92,26 @@ TEST(SwitchableRecorder, ALaterFlightKeepsFilesAlreadyWritten) {
   fresh.start_recording(*r.sim);
   fresh.stop_recording();
   EXPECT_EQ(lines_of(r.dir / "run.csv")[0], "time_s,c_ft");
+}
+
+TEST(SwitchableRecorder, RowsComeFromTheRunItIsHanded) {
+  // Columns are places in every context of the diagram, not one run's
+  // pointers: a second run of the same diagram, tuned differently, records
+  // its own values.
+  Rig r;
+  Simulation other(r.sim->shared_diagram(), r.sim->solver_kind());
+  other.initialize();
+  const double v = 7.25;
+  other.set_param("c", "value", std::span<const double>(&v, 1));
+  other.reevaluate();
+  r.rec = std::make_unique<SwitchableRecorder>(r.dir / "run.csv", r.cols(), 1);
+  r.rec->start_recording(*r.sim);
+  r.rec->on_step(other);
+  r.rec->stop_recording();
+  const auto l = lines_of(r.dir / "run.csv");
+  ASSERT_EQ(l.size(), 3u);
+  EXPECT_EQ(l[1], "0,2.5");
+  EXPECT_EQ(l[2], "0,7.25");
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "render/textures.h"
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/snapshot_source.h"
 #include "support/sdl_key_events.h"
 
@@ -57,7 +57,7 @@ struct Flight {
     Scenario sc = load_scenario(fs::path(PHEAGLE_SOURCE_DIR) / "scenarios" / "fly_navion.toml");
     sim = std::make_unique<Simulation>(std::move(sc.diagram), sc.solver);
     sim->initialize();
-    session = std::make_unique<FlightSession>(*sim);
+    session = std::make_unique<FlightSession>(*sim, "aircraft");
     trace = std::make_unique<Trace>(*sim);
     session->add_observer(trace.get());
     FlyWindowOptions o;

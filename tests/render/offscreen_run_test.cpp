@@ -1,7 +1,7 @@
 // Off-screen frames of a run: count, numbering and timing. Timing is checked
 // in the pictures: the run pitches up at a known rate, so the horizon in
 // frame n must sit where theta(n / fps) puts it.
-#include "render/offscreen_run.h"
+#include "view/offscreen_run.h"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-#include "render/frame_renderer.h"
+#include "view/frame_renderer.h"
 #include "render/osmesa_context.h"
 #include "render/view_presets.h"
 

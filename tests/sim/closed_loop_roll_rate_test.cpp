@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 
 namespace pheagle {

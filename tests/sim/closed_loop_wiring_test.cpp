@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 
 namespace pheagle {
 namespace {

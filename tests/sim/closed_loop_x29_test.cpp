@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 
 namespace pheagle {

@@ -9,6 +9,11 @@
 namespace pheagle {
 namespace {
 
+// A signal's element in one context.
+double value(const Diagram& d, const Context& c, const std::string& name, int i = 0) {
+  return c.signals[static_cast<size_t>(d.find_signal(name).offset + i)];
+}
+
 using testing::Clock;
 using testing::Delay;
 using testing::FirstOrder;
@@ -36,9 +41,9 @@ TEST(Diagram, DirectPhasesRunInDependencyOrderWhateverTheDeclarationOrder) {
   ASSERT_EQ(order.size(), 3u);
   EXPECT_EQ(order[1], "g1 (direct outputs)");
   EXPECT_EQ(order[2], "g2 (direct outputs)");
-  std::vector<double> xdot(0);
-  d->evaluate(1.5, nullptr, xdot.data(), true);
-  EXPECT_DOUBLE_EQ(d->find_signal("g2.y").data[0], 1.5 * 2.0 * 3.0);
+  auto c = d->make_context();
+  d->evaluate(*c, 1.5, c->x.data(), c->f.data(), true);
+  EXPECT_DOUBLE_EQ(value(*d, *c, "g2.y"), 1.5 * 2.0 * 3.0);
 }
 
 TEST(Diagram, AlgebraicLoopIsRejectedNamingTheLoopAndTheFix) {
@@ -131,9 +136,10 @@ TEST(Diagram, ElementSelectionReadsThePartOfAVector) {
   b.add(std::make_unique<Clock>("c", "", 3));  // (t, t+1, t+2)
   b.connect("g", "u", "c.t[2]");
   auto d = b.build(0.01);
-  d->evaluate(0.5, nullptr, nullptr, true);
-  EXPECT_DOUBLE_EQ(d->find_signal("g.y").data[0], 25.0);
-  EXPECT_DOUBLE_EQ(d->find_signal("c.t[1:3]").data[1], 2.5);
+  auto c = d->make_context();
+  d->evaluate(*c, 0.5, c->x.data(), c->f.data(), true);
+  EXPECT_DOUBLE_EQ(value(*d, *c, "g.y"), 25.0);
+  EXPECT_DOUBLE_EQ(value(*d, *c, "c.t[1:3]", 1), 2.5);
   EXPECT_EQ(d->find_signal("c.t[1:3]").size, 2);
   DiagramBuilder b2;
   b2.add(std::make_unique<TestGain>("g", 10.0));
@@ -200,11 +206,15 @@ TEST(Diagram, TunableParametersChangeBetweenStepsFixedOnesRefuse) {
   b.connect("g", "u", "c.t");
   auto d = b.build(0.1);
   const double k = 4.0;
-  d->set_param("g", "k", std::span<const double>(&k, 1));
-  d->evaluate(2.0, nullptr, nullptr, true);
-  EXPECT_DOUBLE_EQ(d->find_signal("g.y").data[0], 8.0);
-  EXPECT_THROW(d->set_param("g", "fixed", std::span<const double>(&k, 1)), InputError);
-  EXPECT_THROW(d->set_param("g", "nope", std::span<const double>(&k, 1)), InputError);
+  auto c = d->make_context();
+  auto other = d->make_context();
+  d->set_param(*c, "g", "k", std::span<const double>(&k, 1));
+  d->evaluate(*c, 2.0, c->x.data(), c->f.data(), true);
+  d->evaluate(*other, 2.0, other->x.data(), other->f.data(), true);
+  EXPECT_DOUBLE_EQ(value(*d, *c, "g.y"), 8.0);
+  EXPECT_DOUBLE_EQ(value(*d, *other, "g.y"), 2.0) << "a parameter belongs to one context";
+  EXPECT_THROW(d->set_param(*c, "g", "fixed", std::span<const double>(&k, 1)), InputError);
+  EXPECT_THROW(d->set_param(*c, "g", "nope", std::span<const double>(&k, 1)), InputError);
 }
 
 TEST(Diagram, StateNamesAreQualifiedByBlock) {

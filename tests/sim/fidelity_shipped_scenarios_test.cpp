@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 
 namespace pheagle {
@@ -41,7 +41,7 @@ TEST(FidelityShippedScenarios, EveryScenarioLoadsAndFliesItsDurationUpToFiveMinu
     Simulation sim(std::move(s.diagram), s.solver);
     sim.initialize();
     std::vector<SignalRef> recorded;
-    for (const auto& c : s.record.columns) recorded.push_back(sim.diagram().find_signal_or_input(c.signal));
+    for (const auto& c : s.record.columns) recorded.push_back(sim.signal_or_input(c.signal));
     bool finite = true;
     while (finite && sim.time_s() < t_end - 1e-9) {
       if (!sim.step()) break;

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 
 namespace pheagle {

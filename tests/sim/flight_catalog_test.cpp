@@ -2,14 +2,14 @@
 // and flies from a stick (an inceptor block) with the standard vehicle
 // signals the view and HUD read; the menus list aircraft, models and
 // starts in the catalog's order; a bad catalog names its file and line.
-#include "sim/flight_catalog.h"
+#include "app/flight_catalog.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "sim/input_error.h"
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 
 namespace pheagle {

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "support/doublet_tracking.h"
 #include "support/mfcs_closed_loop.h"
 #include "sim/simulation.h"

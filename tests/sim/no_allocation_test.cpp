@@ -2,7 +2,7 @@
 // built. Counted with a replaced global operator new while stepping.
 #include <gtest/gtest.h>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 #include "support/allocation_counter.h"
 

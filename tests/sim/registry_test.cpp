@@ -1,10 +1,11 @@
 // Every registered block type documents itself and builds from its own
 // example: `pheagle help` prints exactly what this test checks exists.
+#include "app/all_blocks.h"
 #include "sim/block_registry.h"
 
 #include <gtest/gtest.h>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 
 namespace pheagle {
 namespace {

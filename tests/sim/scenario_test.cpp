@@ -1,6 +1,6 @@
 // Scenario files: composition from TOML, overrides, and the error for each
 // kind of bad input (file, line, what was expected, what was found).
-#include "sim/scenario.h"
+#include "app/scenario.h"
 
 #include <gtest/gtest.h>
 

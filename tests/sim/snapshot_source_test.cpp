@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 
 namespace pheagle {
 namespace {

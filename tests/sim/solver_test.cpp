@@ -98,7 +98,7 @@ TEST(Solver, NonFiniteStateFreezesAndKeepsTheLastGoodState) {
   sim.initialize();
   EXPECT_FALSE(sim.step());
   EXPECT_TRUE(sim.frozen());
-  EXPECT_EQ(sim.diagram().x()[0], 1.0);
+  EXPECT_EQ(sim.x()[0], 1.0);
   EXPECT_EQ(sim.step_index(), 0);
 }
 
@@ -111,14 +111,14 @@ TEST(Solver, SaveAndRestoreReplayTheSameTrajectory) {
   const auto saved = sim.save();
   sim.run_until(1.0);
   const double x1 = sim.signal("osc.x").data[0];
-  sim.restore(saved);
+  sim.restore(*saved);
   EXPECT_DOUBLE_EQ(sim.time_s(), 0.5);
   sim.run_until(1.0);
   EXPECT_EQ(sim.signal("osc.x").data[0], x1);
 }
 
 TEST(Solver, UnknownNameIsRejected) {
-  EXPECT_THROW(parse_solver_kind("rk45"), std::invalid_argument);
+  EXPECT_FALSE(parse_solver_kind("rk45").has_value());
   EXPECT_EQ(parse_solver_kind("ab2"), SolverKind::ab2);
 }
 

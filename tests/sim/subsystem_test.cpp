@@ -4,7 +4,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 
 namespace pheagle {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/scenario.h"
+#include "app/scenario.h"
 #include "sim/simulation.h"
 
 namespace pheagle {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "app/all_blocks.h"
 #include "sim/block_registry.h"
 #include "sim/diagram.h"
 #include "source_test_util.h"
@@ -33,12 +34,13 @@ TEST(SourceAllocation, EvaluatingOutputsAllocatesNothing) {
   for (const auto& [type, body] : blocks)
     builder.add(all_blocks().find(type)->make("b" + std::to_string(i++), test::table_of(body), load));
   auto diagram = builder.build(0.01);
-  diagram->initialize();
+  auto c = diagram->make_context();
+  diagram->initialize(*c);
 
   {
     pheagle::testing::AllocationCounter counter;
-    for (int k = 0; k < 7000; ++k) diagram->evaluate_outputs(0.01 * k, diagram->x().data(), true);
-    for (int k = 7000; k >= 0; k -= 3) diagram->evaluate_outputs(0.01 * k, diagram->x().data(), true);
+    for (int k = 0; k < 7000; ++k) diagram->evaluate_outputs(*c, 0.01 * k, c->x.data(), true);
+    for (int k = 7000; k >= 0; k -= 3) diagram->evaluate_outputs(*c, 0.01 * k, c->x.data(), true);
     EXPECT_EQ(counter.count(), 0u);
   }
   // The counter works: a heap allocation here is seen.

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <set>
 
+#include "app/all_blocks.h"
 #include "sim/block_registry.h"
 #include "sim/diagram.h"
 #include "sim/simulation.h"
@@ -75,7 +76,7 @@ TEST(SourceBlocks, UnitKeyGivesTheOutputUnitAndConvertsAmplitudes) {
   auto b = make("step", "e", "at_s = 1\namplitude = \"-2 deg\"\nunit = \"rad\"\n");
   EXPECT_EQ(b->outputs()[0].unit, "rad");
   const ParamInfo& amp = b->params()[static_cast<size_t>(b->param_index("amplitude"))];
-  EXPECT_NEAR(*amp.value, -0.034906585, 1e-9);
+  EXPECT_NEAR(amp.initial[0], -0.034906585, 1e-9);
   EXPECT_EQ(amp.unit, "rad");
   EXPECT_TRUE(amp.tunable);
   EXPECT_FALSE(b->params()[static_cast<size_t>(b->param_index("at_s"))].tunable);
@@ -90,6 +91,23 @@ TEST(SourceBlocks, SumParametersAreLabelled) {
   EXPECT_GE(b->param_index("kick.amplitude"), 0);
   EXPECT_GE(b->param_index("kick.at_s"), 0);
   EXPECT_LT(b->param_index("amplitude"), 0);
+}
+
+TEST(SourceBlocks, ThePerturbationParameterIsWhatAddsToTheOutput) {
+  auto name_of = [](const Block& b) {
+    return b.params()[static_cast<size_t>(b.perturbation_param())].name;
+  };
+  EXPECT_EQ(name_of(*make("step", "e", "at_s = 1\namplitude = 1\n")), "offset");
+  EXPECT_EQ(name_of(*make("chirp", "c", "duration_s = 10\nw0_radps = 1\nw1_radps = 2\namplitude = 1\n")),
+            "offset");
+  // A sum: the first shape's offset, or its value when it is a constant
+  // (shapes come in the table's key order, which is sorted: kick, then trim).
+  EXPECT_EQ(name_of(*make("shape_sum", "s",
+                          "shapes = { trim = { shape = \"constant\", value = 1 }, "
+                          "kick = { shape = \"step\", amplitude = 1 } }\n")),
+            "kick.offset");
+  EXPECT_EQ(name_of(*make("shape_sum", "s", "shapes = { a = { shape = \"constant\", value = 1 } }\n")), "a.value");
+  EXPECT_EQ(make("csv_replay", "r", "file = \"good.csv\"\ncolumn = \"throttle\"\n")->perturbation_param(), -1);
 }
 
 // ---- through the Diagram and the Simulation -------------------------------------
@@ -148,13 +166,13 @@ TEST_F(SourcesInASimulation, OutputsFollowTheShapesAtStepTimes) {
 TEST_F(SourcesInASimulation, TunableAmplitudeTakesEffectBetweenSteps) {
   ASSERT_TRUE(sim->run_until(2.0));
   const double amp[] = {-5 * kRad};
-  sim->diagram().set_param("elev", "amplitude", amp);
+  sim->set_param("elev", "amplitude", amp);
   sim->reevaluate();
   EXPECT_DOUBLE_EQ(at("elev.y"), -5 * kRad);
   const double t0[] = {3.0};
-  EXPECT_THROW(sim->diagram().set_param("elev", "at_s", t0), InputError);  // fixed at load
+  EXPECT_THROW(sim->set_param("elev", "at_s", t0), InputError);  // fixed at load
   const double shift[] = {1.5};
-  sim->diagram().set_param("rec", "start_s", shift);  // the record now starts at 1.5 s
+  sim->set_param("rec", "start_s", shift);  // the record now starts at 1.5 s
   sim->reevaluate();
   EXPECT_NEAR(at("rec.y"), 5 * kRad, 1e-12);  // tau = 0.5 s: half way to 10 deg
 }
@@ -166,6 +184,32 @@ TEST_F(SourcesInASimulation, RestartingFromZeroReplaysTheSameValues) {
   EXPECT_EQ(at("rec.y"), 0.0);
   ASSERT_TRUE(sim->run_until(3.0));
   EXPECT_EQ(at("rec.y"), later);
+}
+
+// Two runs of one built diagram: each has its own CSV cursor and its own
+// live parameters, so one run's replay and tuning never move the other's.
+TEST(SourcesInTwoRuns, EachRunReplaysAndTunesOnItsOwn) {
+  DiagramBuilder b;
+  b.add(make("step", "elev", "at_s = 1\namplitude = \"-2 deg\"\nunit = \"rad\"\n"));
+  b.add(make("csv_replay", "rec", "file = \"good.csv\"\ncolumn = \"elevator_deg\"\nunit = \"rad\"\n"));
+  std::shared_ptr<const Diagram> d = b.build(0.01);
+  Simulation one(d, SolverKind::rk4), two(d, SolverKind::rk4);
+  one.initialize();
+  two.initialize();
+  // good.csv elevator_deg: (0, 0) (1, 10) (3, -10) (4, 5).
+  ASSERT_TRUE(one.run_until(3.5));
+  ASSERT_TRUE(two.run_until(0.5));
+  const double amp[] = {-5 * kRad};
+  one.set_param("elev", "amplitude", amp);
+  one.reevaluate();
+  ASSERT_TRUE(one.run_until(3.6));
+  ASSERT_TRUE(two.run_until(2.0));
+  EXPECT_NEAR(one.signal("rec.y").data[0], (-10 + 15 * 0.6) * kRad, 1e-12);
+  EXPECT_NEAR(two.signal("rec.y").data[0], 0.0, 1e-12);  // 10 - 10 (2 - 1)
+  EXPECT_DOUBLE_EQ(one.signal("elev.y").data[0], -5 * kRad);
+  EXPECT_DOUBLE_EQ(two.signal("elev.y").data[0], -2 * kRad);
+  ASSERT_TRUE(two.run_until(3.6));  // the second run, caught up, replays the same values
+  EXPECT_EQ(two.signal("rec.y").data[0], one.signal("rec.y").data[0]);
 }
 
 // ---- make_input_source -------------------------------------------------------------
@@ -182,7 +226,7 @@ TEST(InputSource, StepFromTheInputsTable) {
   EXPECT_EQ(b->type(), "step");
   EXPECT_EQ(b->name(), "elevator_input");
   EXPECT_EQ(b->outputs()[0].unit, "rad");
-  EXPECT_NEAR(*b->params()[static_cast<size_t>(b->param_index("amplitude"))].value, -2 * kRad,
+  EXPECT_NEAR(b->params()[static_cast<size_t>(b->param_index("amplitude"))].initial[0], -2 * kRad,
               1e-15);
 }
 

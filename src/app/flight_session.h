@@ -87,10 +87,11 @@ class FlightSession {
   static constexpr int kResyncPeriods = 10;
 
   // `sim` must be initialized; its state now is the reset state. `vehicle`
-  // names the rigid-body block that reposition moves. Commands come from
+  // names the rigid-body block that reposition moves (the scenario's
+  // Scenario::vehicle). Commands come from
   // `commands` when given (a queue that outlives the session: the fly
   // window keeps one across flights), else from the session's own.
-  explicit FlightSession(Simulation& sim, std::string vehicle = "aircraft", CommandQueue* commands = nullptr);
+  FlightSession(Simulation& sim, std::string vehicle, CommandQueue* commands = nullptr);
   ~FlightSession();
 
   CommandQueue& commands() { return commands_; }
@@ -100,8 +101,9 @@ class FlightSession {
   void set_recording(RecordingControl* r);
   using Publisher = std::function<void(const Simulation&, const FlightStats&)>;
   void set_publisher(Publisher p) { publisher_ = std::move(p); }
-  // Binds every joystick block to `joystick` and every keyboard block to
-  // `keyboard` (either may be null); returns how many blocks were bound.
+  // Binds every "inceptor" host binding (io/inceptor_block.h) of a joystick
+  // block to `joystick` and of any other block to `keyboard` (either may be
+  // null); returns how many were bound.
   int bind_inceptors(InceptorChannel* joystick, InceptorChannel* keyboard);
 
   // One tick without pacing (tests, batch): false once the state froze or a
@@ -118,7 +120,13 @@ class FlightSession {
 
  private:
   void apply(const Command& c);
+  void apply_snapshot(const Command& c);
+  void apply_set_param(const Command& c);
+  void apply_reset_params();
+  void apply_time_scale(const Command& c);
+  void apply_recording(const Command& c);
   void reposition(const Command& c);
+  void check_crash();
   void note(const std::string& message, bool error);
   void record_timing(double step_us, double lateness_us);
   void track_stick();
@@ -126,8 +134,9 @@ class FlightSession {
 
   Simulation& sim_;
   std::string vehicle_;
-  Simulation::State initial_;
-  std::array<Simulation::State, kSnapshotSlots> slots_;
+  // Contexts laid out once: reset, snapshot and restore copy numbers only.
+  std::unique_ptr<Context> initial_;
+  std::array<std::unique_ptr<Context>, kSnapshotSlots> slots_;
   std::array<bool, kSnapshotSlots> slot_used_{};
   struct SavedParam {
     std::string block, param;
@@ -141,8 +150,8 @@ class FlightSession {
   Publisher publisher_;
   FlightStats stats_;
   bool stop_requested_ = false;
-  std::vector<const double*> stick_times_;  // sample_time_s outputs of inceptor blocks
-  std::vector<const double*> crash_flags_;  // crashed_flag outputs of any block
+  std::vector<const double*> stick_times_;  // outputs meaning input_sample_time_s
+  std::vector<const double*> crash_flags_;  // outputs meaning crashed_flag
   double last_stick_time_s_ = 0;
   LatenessHistogram lateness_;
   double step_us_sum_ = 0;

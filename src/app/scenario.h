@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "fdm/trim.h"
+#include "app/all_blocks.h"
 #include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
@@ -66,7 +67,10 @@ struct Scenario {
   DisplaySettings display;
   Config config;  // the whole file after --set overrides (written beside results)
   std::optional<TrimResult> trim;  // the trim point when the file has [trim] (fdm/trim_scenario.h)
-  std::unique_ptr<Diagram> diagram;
+  // The block whose outputs describe the vehicle (views, reposition, the
+  // HUD): "aircraft" for an [aircraft] table, else "" (none).
+  std::string vehicle;
+  std::shared_ptr<const Diagram> diagram;
 };
 
 struct ScenarioOverride {

@@ -1,4 +1,4 @@
-#include "sim/flight_catalog.h"
+#include "app/flight_catalog.h"
 
 #include <algorithm>
 

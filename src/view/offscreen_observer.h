@@ -4,7 +4,7 @@
 // `pheagle run --frames` and headless `pheagle fly`.
 #include <cstddef>
 
-#include "render/offscreen_run.h"
+#include "view/offscreen_run.h"
 #include "sim/executive.h"
 #include "sim/snapshot_source.h"
 
@@ -12,7 +12,8 @@ namespace pheagle {
 
 class OffscreenObserver final : public StepObserver {
  public:
-  OffscreenObserver(const Diagram& d, const OffscreenRunOptions& o) : source_(d, "aircraft"), frames_(o) {}
+  OffscreenObserver(const Diagram& d, const std::string& vehicle, const OffscreenRunOptions& o)
+      : source_(d, vehicle), frames_(o) {}
   void on_step(const Simulation& sim) override {
     source_.fill(sim, &snap_);
     frames_.offer(snap_);

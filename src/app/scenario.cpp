@@ -1,4 +1,4 @@
-#include "sim/scenario.h"
+#include "app/scenario.h"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 
 #include "fdm/sad_file.h"
-#include "fdm/trim_scenario.h"
+#include "app/trim_scenario.h"
 #include "sim/subsystem_ports.h"
 #include "sources/input_source.h"
 
@@ -40,9 +40,7 @@ constexpr std::array kStandardColumns{
 // beside the scenario (the 6-DOF block resolves it the same way).
 std::filesystem::path resolve_sad(const Config& aircraft, const LoadContext& load) {
   const std::filesystem::path name = aircraft.string("sad", "navion.sad");
-  for (const auto& dir : {load.aircraft_dir, load.scenario_dir})
-    if (std::filesystem::exists(dir / name)) return dir / name;
-  if (std::filesystem::exists(name)) return name;
+  if (auto found = find_model_file(name, load)) return *found;
   aircraft.fail("sad", "a SAD file in " + load.aircraft_dir.string() + " or beside the scenario",
                 "\"" + name.string() + "\" (no such file)");
 }
@@ -149,16 +147,11 @@ void add_subsystem(DiagramBuilder& builder, const std::string& name, const Confi
 // handing it back to add_block_from_table would include it again, forever.
 Config with_included_model(const Config& table, const LoadContext& load) {
   const std::filesystem::path inc = table.string("include");
-  std::filesystem::path path = inc;
-  for (const auto& dir : {load.aircraft_dir, load.scenario_dir})
-    if (inc.is_relative() && std::filesystem::exists(dir / inc)) {
-      path = dir / inc;
-      break;
-    }
-  if (!std::filesystem::exists(path))
+  const std::optional<std::filesystem::path> path = find_model_file(inc, load);
+  if (!path)
     table.fail("include", "a model file in " + load.aircraft_dir.string() + " or beside the scenario",
                "\"" + inc.string() + "\" (no such file)");
-  Config merged = Config::load_file(path);
+  Config merged = Config::load_file(*path);
   merged.merge_from(table);  // values keep their own file and line for messages
   for (const auto& k : table.keys()) table.mark_used(k);
   merged.mark_used("include");
@@ -250,8 +243,10 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   if (!(s.dt_s > 0 && s.dt_s <= 1)) sim.fail("dt_s", "a step between 0 and 1 s", sim.describe("dt_s"));
   s.duration_s = sim.number("duration_s", 30, "s");
   if (!(s.duration_s >= 0)) sim.fail("duration_s", "a duration >= 0 s", sim.describe("duration_s"));
-  s.solver = parse_solver_kind(sim.choice("solver", {"euler", "ab2", "rk4"}, "rk4"));
+  s.solver = *parse_solver_kind(sim.choice("solver", {"euler", "ab2", "rk4"}, "rk4"));
   s.realtime = sim.boolean("realtime", false);
+  // The block the views, the HUD and reposition follow.
+  const std::string vehicle = sim.string("vehicle", "");
   s.time_scale = sim.number("time_scale", 1.0);
   if (!(s.time_scale >= 0.1 && s.time_scale <= 10)) sim.fail("time_scale", "a time scale from 0.1 to 10", sim.describe("time_scale"));
   sim.check_all_used();
@@ -379,6 +374,9 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     for (const auto& sig : rec.strings("extra")) add_column(sig);
   rec.check_all_used();
 
+  if (!vehicle.empty() && !builder.has_block(vehicle))
+    sim.fail("vehicle", "the name of a block of this scenario", "\"" + vehicle + "\"");
+  s.vehicle = !vehicle.empty() ? vehicle : builder.has_block("aircraft") ? "aircraft" : "";
   s.diagram = builder.build(s.dt_s);
 
   // Columns named "block.port" in the file unless the port name alone is unique.

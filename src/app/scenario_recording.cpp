@@ -1,4 +1,4 @@
-#include "io/scenario_recording.h"
+#include "app/scenario_recording.h"
 
 #include <cmath>
 

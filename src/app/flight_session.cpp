@@ -1,4 +1,4 @@
-#include "sim/flight_session.h"
+#include "app/flight_session.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,6 @@
 #include <spdlog/spdlog.h>
 
 #include "fdm/rigid_body.h"
-#include "io/inceptor_block.h"
 #include "sim/input_error.h"
 #include "sim/realtime_pacer.h"
 #include "sim/wall_clock.h"
@@ -19,12 +18,11 @@ namespace pheagle {
 
 FlightSession::FlightSession(Simulation& sim, std::string vehicle, CommandQueue* commands)
     : sim_(sim), vehicle_(std::move(vehicle)), initial_(sim.save()), commands_(commands ? *commands : own_commands_) {
-  for (const auto& b : sim_.diagram().blocks())
-    if (dynamic_cast<InceptorBlock*>(b.get()) != nullptr)
-      stick_times_.push_back(sim_.signal(b->name() + ".sample_time_s").data);
-  for (const auto& b : sim_.diagram().blocks())
-    if (b->output_index("crashed_flag") >= 0) crash_flags_.push_back(sim_.signal(b->name() + ".crashed_flag").data);
-  for (auto& s : slots_) s = initial_;  // sized once: restore never allocates a new shape
+  for (const SignalSlot& s : sim_.diagram().outputs_meaning(OutputMeaning::input_sample_time_s))
+    stick_times_.push_back(sim_.ref(s).data);
+  for (const SignalSlot& s : sim_.diagram().outputs_meaning(OutputMeaning::crashed_flag))
+    crash_flags_.push_back(sim_.ref(s).data);
+  for (auto& s : slots_) s = sim_.save();  // laid out once: restore never allocates
   stats_.sim_time_s = sim_.time_s();
 }
 
@@ -47,12 +45,11 @@ void FlightSession::note_recording() {
 
 int FlightSession::bind_inceptors(InceptorChannel* joystick, InceptorChannel* keyboard) {
   int n = 0;
-  for (const auto& b : sim_.diagram().blocks())
-    if (auto* ib = dynamic_cast<InceptorBlock*>(b.get())) {
-      InceptorChannel* ch = ib->type() == "joystick" ? joystick : keyboard;
-      ib->bind(ch);
-      n += ch != nullptr ? 1 : 0;
-    }
+  for (const HostBindingSlot& h : sim_.diagram().host_bindings("inceptor")) {
+    InceptorChannel* ch = h.block->type() == "joystick" ? joystick : keyboard;
+    sim_.bind_host(h, ch);
+    n += ch != nullptr ? 1 : 0;
+  }
   return n;
 }
 
@@ -69,10 +66,12 @@ void FlightSession::note(const std::string& message, bool error) {
 }
 
 void FlightSession::reposition(const Command& c) {
-  Block* b = sim_.diagram().find_block(vehicle_);
-  if (b == nullptr || b->num_continuous_states() != rb::kNumStates || b->continuous_states()[rb::kQ0].name != "q0")
-    throw InputError(SourcePlace{}, "reposition", "a 6-DOF block named '" + vehicle_ + "'", "none");
-  double* x = sim_.diagram().x().data() + sim_.diagram().continuous_offset(*b);
+  const Block* b = sim_.diagram().find_block(vehicle_);
+  const bool rigid_body = b != nullptr && b->num_continuous_states() == rb::kNumStates &&
+                          b->quaternions().size() == 1 && b->quaternions()[0].first_state == rb::kQ0;
+  if (!rigid_body)
+    throw InputError(SourcePlace{}, "reposition", "a 6-DOF vehicle (the scenario's '" + vehicle_ + "')", "none");
+  double* x = sim_.x().data() + sim_.diagram().continuous_offset(*b);
   if (std::isfinite(c.alt_ft)) x[rb::kDown] = -c.alt_ft;
   if (std::isfinite(c.vt_fps)) {
     if (!(c.vt_fps > 0)) throw InputError(SourcePlace{}, "reposition speed", "a speed > 0 ft/s", fmt::format("{:g}", c.vt_fps));
@@ -102,67 +101,74 @@ void FlightSession::apply(const Command& c) {
       case CommandKind::kPause: stats_.paused = true; break;
       case CommandKind::kResume: stats_.paused = false; break;
       case CommandKind::kTogglePause: stats_.paused = !stats_.paused; break;
-      case CommandKind::kReset: sim_.restore(initial_); break;
+      case CommandKind::kReset: sim_.restore(*initial_); break;
       case CommandKind::kSnapshot:
-      case CommandKind::kRestore: {
-        if (c.slot < 0 || c.slot >= kSnapshotSlots)
-          throw InputError(SourcePlace{}, "snapshot slot", fmt::format("0 .. {}", kSnapshotSlots - 1), std::to_string(c.slot));
-        const auto i = static_cast<std::size_t>(c.slot);
-        if (c.kind == CommandKind::kSnapshot) {
-          slots_[i] = sim_.save();
-          slot_used_[i] = true;
-        } else {
-          if (!slot_used_[i]) throw InputError(SourcePlace{}, "restore", "a slot holding a snapshot", fmt::format("empty slot {}", c.slot));
-          sim_.restore(slots_[i]);
-        }
-        break;
-      }
-      case CommandKind::kSetParam: {
-        if (c.num_values < 0) throw InputError(SourcePlace{}, "parameter change", "names under 64 characters and at most 16 values", "more");
-        const std::string block(c.block_name()), param(c.param_name());
-        Block* b = sim_.diagram().find_block(block);
-        const int pi = b ? b->param_index(param) : -1;
-        const bool saved = std::any_of(saved_params_.begin(), saved_params_.end(),
-                                       [&](const SavedParam& s) { return s.block == block && s.param == param; });
-        std::vector<double> before;
-        if (b && pi >= 0) {
-          const ParamInfo& info = b->params()[static_cast<std::size_t>(pi)];
-          before.assign(info.value, info.value + info.size);
-        }
-        sim_.diagram().set_param(block, param, std::span<const double>(c.values.data(), static_cast<std::size_t>(c.num_values)));
-        if (!saved) saved_params_.push_back({block, param, std::move(before)});
-        sim_.reevaluate();  // outputs of this instant already show the new value
-        break;
-      }
-      case CommandKind::kResetParams:
-        for (const auto& s : saved_params_) sim_.diagram().set_param(s.block, s.param, s.values);
-        saved_params_.clear();
-        sim_.reevaluate();
-        break;
+      case CommandKind::kRestore: apply_snapshot(c); break;
+      case CommandKind::kSetParam: apply_set_param(c); break;
+      case CommandKind::kResetParams: apply_reset_params(); break;
       case CommandKind::kReposition: reposition(c); break;
-      case CommandKind::kTimeScale:
-        if (!(c.time_scale >= 0.1 && c.time_scale <= 10))
-          throw InputError(SourcePlace{}, "time scale", "0.1 to 10", fmt::format("{:g}", c.time_scale));
-        stats_.time_scale = c.time_scale;
-        break;
+      case CommandKind::kTimeScale: apply_time_scale(c); break;
       case CommandKind::kStop: stop_requested_ = true; break;
       case CommandKind::kRecordStart:
       case CommandKind::kRecordStop:
-      case CommandKind::kRecordToggle: {
-        if (!recording_) throw InputError(SourcePlace{}, "recorder", "a flight with a [record] table", "recording off (--no-record or [record] enabled = false)");
-        const bool start = c.kind == CommandKind::kRecordStart || (c.kind == CommandKind::kRecordToggle && !recording_->recording());
-        if (start) recording_->start_recording(sim_);
-        else recording_->stop_recording();
-        note_recording();
-        if (start) note(fmt::format("recording to {}", recording_->file()), false);
-        else note(fmt::format("recording stopped: {} rows in {}", recording_->rows(), recording_->file()), false);
-        return;
-      }
+      case CommandKind::kRecordToggle: apply_recording(c); return;  // notes its own result
     }
     note(c.describe(), false);
   } catch (const std::exception& e) {
     note(c.describe() + ": " + e.what(), true);
   }
+}
+
+// A snapshot is a copy of the run's context (states, live parameters, solver
+// history, random streams) into a slot laid out at start.
+void FlightSession::apply_snapshot(const Command& c) {
+  if (c.slot < 0 || c.slot >= kSnapshotSlots)
+    throw InputError(SourcePlace{}, "snapshot slot", fmt::format("0 .. {}", kSnapshotSlots - 1), std::to_string(c.slot));
+  const auto i = static_cast<std::size_t>(c.slot);
+  if (c.kind == CommandKind::kSnapshot) {
+    slots_[i]->copy_run_from(sim_.context());
+    slot_used_[i] = true;
+    return;
+  }
+  if (!slot_used_[i]) throw InputError(SourcePlace{}, "restore", "a slot holding a snapshot", fmt::format("empty slot {}", c.slot));
+  sim_.restore(*slots_[i]);
+}
+
+// Remembers each parameter's value before its first change, for kResetParams.
+void FlightSession::apply_set_param(const Command& c) {
+  if (c.num_values < 0) throw InputError(SourcePlace{}, "parameter change", "names under 64 characters and at most 16 values", "more");
+  const std::string block(c.block_name()), param(c.param_name());
+  const std::span<const double> before = sim_.param(block, param);  // InputError when unknown
+  const bool saved = std::any_of(saved_params_.begin(), saved_params_.end(),
+                                 [&](const SavedParam& s) { return s.block == block && s.param == param; });
+  std::vector<double> old(before.begin(), before.end());
+  sim_.set_param(block, param, std::span<const double>(c.values.data(), static_cast<std::size_t>(c.num_values)));
+  if (!saved) saved_params_.push_back({block, param, std::move(old)});
+  sim_.reevaluate();  // outputs of this instant already show the new value
+}
+
+void FlightSession::apply_reset_params() {
+  for (const auto& s : saved_params_) sim_.set_param(s.block, s.param, s.values);
+  saved_params_.clear();
+  sim_.reevaluate();
+}
+
+void FlightSession::apply_time_scale(const Command& c) {
+  if (!(c.time_scale >= 0.1 && c.time_scale <= 10))
+    throw InputError(SourcePlace{}, "time scale", "0.1 to 10", fmt::format("{:g}", c.time_scale));
+  stats_.time_scale = c.time_scale;
+}
+
+void FlightSession::apply_recording(const Command& c) {
+  if (!recording_)
+    throw InputError(SourcePlace{}, "recorder", "a flight with a [record] table",
+                     "recording off (--no-record or [record] enabled = false)");
+  const bool start = c.kind == CommandKind::kRecordStart || (c.kind == CommandKind::kRecordToggle && !recording_->recording());
+  if (start) recording_->start_recording(sim_);
+  else recording_->stop_recording();
+  note_recording();
+  if (start) note(fmt::format("recording to {}", recording_->file()), false);
+  else note(fmt::format("recording stopped: {} rows in {}", recording_->rows(), recording_->file()), false);
 }
 
 void FlightSession::track_stick() {
@@ -192,21 +198,26 @@ bool FlightSession::tick() {
       track_stick();
       for (auto* o : observers_) o->on_step(sim_);
       if (recording_) stats_.record_rows = recording_->rows();
-      bool crashed = false;
-      for (const double* f : crash_flags_) crashed |= *f != 0;
-      if (crashed && !stats_.crashed) {
-        stats_.paused = true;
-        const char* what = "CRASHED: paused; reset (R) or restore a snapshot";
-        std::snprintf(stats_.message.data(), stats_.message.size(), "%s", what);
-        spdlog::warn("{} (t = {:.2f} s)", what, sim_.time_s());
-      }
-      stats_.crashed = crashed;
+      check_crash();
     }
   }
   stats_.frozen = sim_.frozen();
   stats_.sim_time_s = sim_.time_s();
   if (publisher_) publisher_(sim_, stats_);
   return !stats_.frozen;
+}
+
+// A crash pauses the flight once, when a crashed_flag output first rises.
+void FlightSession::check_crash() {
+  bool crashed = false;
+  for (const double* f : crash_flags_) crashed |= *f != 0;
+  if (crashed && !stats_.crashed) {
+    stats_.paused = true;
+    const char* what = "CRASHED: paused; reset (R) or restore a snapshot";
+    std::snprintf(stats_.message.data(), stats_.message.size(), "%s", what);
+    spdlog::warn("{} (t = {:.2f} s)", what, sim_.time_s());
+  }
+  stats_.crashed = crashed;
 }
 
 void FlightSession::record_timing(double step_us, double lateness_us) {

@@ -1,4 +1,4 @@
-#include "fdm/trim_scenario.h"
+#include "app/trim_scenario.h"
 
 #include <cmath>
 
@@ -7,7 +7,6 @@
 #include "fdm/atmosphere_block.h"
 #include "fdm/atmosphere_us76.h"
 #include "fdm/sixdof_block.h"
-#include "sources/shape_config.h"
 
 namespace pheagle {
 

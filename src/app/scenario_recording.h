@@ -7,12 +7,13 @@
 #include <vector>
 
 #include "io/csv_recorder.h"
-#include "sim/scenario.h"
+#include "app/scenario.h"
 
 namespace pheagle {
 
-// Resolves every column ("block.port[i]" or a block input); InputError
-// for an unknown signal.
+// Resolves every column ("block.port[i]" or a block input) to where it sits
+// in every context of `diagram` (the recorder reads the context of the
+// Simulation it observes); InputError for an unknown signal.
 std::vector<RecordedSignal> recorded_signals(const Diagram& diagram, const RecordSettings& record);
 
 // 1 / (rate_hz dt) steps per row (1 when rate_hz is 0). InputError naming

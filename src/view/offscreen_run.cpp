@@ -1,4 +1,4 @@
-#include "render/offscreen_run.h"
+#include "view/offscreen_run.h"
 
 #include <pthread.h>
 #include <signal.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "hud/hud_layout.h"
-#include "render/frame_renderer.h"
+#include "view/frame_renderer.h"
 #include "render/osmesa_context.h"
 #include "render/png_encoder_pool.h"
 #include "render/video_pipe.h"

@@ -1,4 +1,4 @@
-#include "render/frame_renderer.h"
+#include "view/frame_renderer.h"
 
 #include <cstdio>
 

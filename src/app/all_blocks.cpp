@@ -1,6 +1,6 @@
 // The one list of block families. Each family registers its own types in its
 // own file, so adding a block touches its family's file only.
-#include "sim/block_registry.h"
+#include "app/all_blocks.h"
 
 namespace pheagle {
 

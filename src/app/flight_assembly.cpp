@@ -1,0 +1,30 @@
+#include "app/flight_assembly.h"
+
+#include <fstream>
+
+#include "app/scenario_recording.h"
+
+namespace pheagle {
+
+void assemble_flight(AssembledFlight& f, const std::string& file, const std::vector<std::string>& overrides,
+                     const FlightAssemblyOptions& o) {
+  std::vector<ScenarioOverride> parsed;
+  for (const auto& s : overrides) parsed.push_back(parse_override(s));
+  f.scenario = load_scenario(file, parsed);
+  Scenario& sc = f.scenario;
+  f.out = o.out;
+  std::filesystem::create_directories(f.out);
+  std::ofstream(f.out / "scenario.toml") << "# The scenario as flown: " << file << "\n" << sc.config.to_toml() << "\n";
+
+  f.sim = std::make_unique<Simulation>(sc.diagram, sc.solver);
+  f.sim->initialize();
+  f.session = std::make_unique<FlightSession>(*f.sim, sc.vehicle, o.commands);
+  if (o.record && sc.record.enabled && !sc.record.columns.empty()) {
+    f.recorder = std::make_unique<SwitchableRecorder>(f.out / sc.record.file, recorded_signals(f.sim->diagram(), sc.record),
+                                                      record_every_steps(sc.record, sc.dt_s, file), o.keep_existing_files);
+    f.session->add_observer(f.recorder.get());
+    f.session->set_recording(f.recorder.get());
+  }
+}
+
+}  // namespace pheagle

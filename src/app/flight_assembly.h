@@ -1,0 +1,41 @@
+#pragma once
+// A flight assembled from a scenario file: the scenario, its output folder
+// (with the scenario as flown), the simulation, the flight loop and the
+// instructor's recorder. The one place a flight is put together: `pheagle
+// fly` off-screen and the fly window's flight director both call it.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/flight_session.h"
+#include "app/scenario.h"
+#include "io/switchable_recorder.h"
+#include "sim/simulation.h"
+
+namespace pheagle {
+
+struct FlightAssemblyOptions {
+  std::filesystem::path out;         // run.csv, scenario.toml; made when missing
+  bool record = true;                // false: no recorder (--no-record)
+  bool keep_existing_files = false;  // a later flight beside an earlier one's files
+  CommandQueue* commands = nullptr;  // a queue that outlives the flight (the window's)
+};
+
+struct AssembledFlight {
+  Scenario scenario;
+  std::filesystem::path out;
+  std::unique_ptr<Simulation> sim;
+  std::unique_ptr<FlightSession> session;
+  // Controlled by the session's record commands; null when the scenario
+  // records nothing or recording is off. Not yet started.
+  std::unique_ptr<SwitchableRecorder> recorder;
+};
+
+// Loads `file` with the `--set` overrides, writes out/scenario.toml, builds
+// and initializes the simulation and its session (the scenario's time scale
+// is the caller's to apply). InputError on bad input.
+void assemble_flight(AssembledFlight& f, const std::string& file, const std::vector<std::string>& overrides,
+                     const FlightAssemblyOptions& options);
+
+}  // namespace pheagle

@@ -1,0 +1,87 @@
+#pragma once
+// What a block's hooks see: typed handles to what the block declared, and
+// BlockContext, the block's view of one Context (sim/context.h) at one
+// evaluation. The view is cheap (a few pointers, made by the Diagram for each
+// call); the numbers it points at belong to the context, so the block's own
+// object stays immutable and one diagram can run many contexts at once.
+#include "sim/random_stream.h"
+
+namespace pheagle {
+
+// Handles returned by the Block::declare_* calls. A default-made handle is
+// invalid (index -1): reading through it is a bug the hooks never reach.
+struct InputPort {
+  int index = -1;
+};
+struct OutputPort {
+  int index = -1;
+};
+struct Param {
+  int index = -1;
+};
+struct CacheSlot {
+  int offset = -1;  // within the block's cache
+  int size = 0;
+};
+struct RandomStreamSlot {
+  int index = -1;
+};
+struct HostBinding {
+  int index = -1;
+};
+
+// What an output means to the program running the flight, so it finds it by
+// declaration rather than by a port name.
+enum class OutputMeaning {
+  none,
+  crashed_flag,         // latches 1 when the vehicle crashed: a flight pauses itself
+  input_sample_time_s,  // monotonic time of the device reading now flown (latency)
+  inceptor_stick,       // the pilot's normalized stick, pedals (3, "1"), for displays
+  inceptor_connected,   // 1 while the pilot's device delivers samples
+};
+
+class BlockContext {
+ public:
+  double t_s() const { return t_s_; }
+  // True at a step boundary, false inside a solver stage.
+  bool major() const { return major_; }
+  const double* x() const { return x_; }    // this block's continuous states
+  const double* xd() const { return xd_; }  // this block's discrete states (current)
+
+  const double* in(InputPort p) const { return signals_ + in_offset_[p.index]; }
+  double* out(OutputPort p) const { return signals_ + out_offset_[p.index]; }
+  double param(Param p) const { return params_[param_offset_[p.index]]; }
+  const double* params(Param p) const { return params_ + param_offset_[p.index]; }
+  // Only on_params_changed writes parameters (to clamp them to what is flown).
+  double* param_data(Param p) const { return params_ + param_offset_[p.index]; }
+  double* cache(CacheSlot s) const { return cache_ + s.offset; }
+  RandomStream& random(RandomStreamSlot s) const { return random_[s.index]; }
+  template <typename T>
+  T* host(HostBinding h) const {
+    return static_cast<T*>(hosts_[h.index]);
+  }
+  // Whether an output must be computed in this evaluation: always at a step
+  // boundary; inside solver stages only when something that shapes the
+  // derivatives reads it. A block may skip expensive outputs that are not
+  // wanted (Euler angles, air data kept for recording), provided it does not
+  // cache them for its own derivatives.
+  bool wanted(OutputPort p) const { return major_ || minor_wanted_[p.index] != 0; }
+
+ private:
+  friend class Diagram;
+  double t_s_ = 0;
+  bool major_ = true;
+  const double* x_ = nullptr;
+  const double* xd_ = nullptr;
+  double* signals_ = nullptr;
+  double* params_ = nullptr;
+  double* cache_ = nullptr;
+  RandomStream* random_ = nullptr;
+  void* const* hosts_ = nullptr;
+  const int* in_offset_ = nullptr;
+  const int* out_offset_ = nullptr;
+  const int* param_offset_ = nullptr;
+  const char* minor_wanted_ = nullptr;
+};
+
+}  // namespace pheagle

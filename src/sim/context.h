@@ -1,0 +1,60 @@
+#pragma once
+// Everything that changes during one run of a built diagram (Drake's
+// Context, MuJoCo's mjData): time, continuous and discrete states, every
+// signal, parameter values (tuned live or not), declared cache slots, the
+// random-number streams, the solver's history and scratch. A Diagram
+// (sim/diagram.h) is the immutable other half and lays a context out.
+//
+// A snapshot IS a context: copy one (Diagram::make_context, then
+// copy_run_from) and the run continues bit for bit as if never interrupted,
+// with the live-tuned parameters, the AB2 history and the random state.
+// Trim, linearization, sweeps and batch runs each use their own context, so
+// the live one is never perturbed, and N contexts run on N threads.
+//
+// Host bindings (the pilot's stick channel) are pointers the program running
+// the flight gives one context; copying a run keeps the destination's own.
+#include <cstdint>
+#include <vector>
+
+#include "sim/random_stream.h"
+
+namespace pheagle {
+
+class Diagram;
+
+class Context {
+ public:
+  long step_index = 0;        // time is step_index * dt: it never accumulates rounding
+  bool frozen = false;        // a non-finite value stopped the run (frozen_state says where)
+  int frozen_state = -1;      // first continuous state found non-finite, -1 = a derivative/output
+  std::uint64_t seed = 0;     // of every random stream of this run
+
+  std::vector<double> x, xd, xd_next;  // continuous, discrete, pending discrete states
+  std::vector<double> signals;         // every output, then zeros for unconnected inputs
+  std::vector<double> params;          // every parameter value, block by block
+  std::vector<double> cache;           // every block's declared cache slots
+  std::vector<RandomStream> random;    // every block's declared random streams
+  std::vector<void*> hosts;            // host bindings (not part of a run's state)
+
+  // Solver: f(t_n, x_n), the multistep history, and scratch for the stages.
+  std::vector<double> f, f_prev;
+  bool history_valid = false;
+  std::vector<double> k2, k3, k4, xs;
+
+  // The step's guard: what the step started from, restored whole when a
+  // stage or the result goes non-finite.
+  struct Guard {
+    std::vector<double> x, xd, xd_next, f, f_prev;
+    std::vector<RandomStream> random;
+    bool history_valid = false;
+  } guard;
+
+  // Copies the run (states, signals, parameters, caches, random streams,
+  // solver history, time, frozen flag) from another context of the same
+  // diagram, keeping this context's host bindings. Allocates nothing.
+  void copy_run_from(const Context& other);
+  // Byte-for-byte equality of the run (not the scratch, not the hosts).
+  bool same_run_as(const Context& other) const;
+};
+
+}  // namespace pheagle
