@@ -4,6 +4,11 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
+  if(name MATCHES "^net_")
+    # The network benchmarks need only the stand-alone network library.
+    target_link_libraries(${name} PRIVATE pheagle_net benchmark::benchmark pheagle_warnings)
+    continue()
+  endif()
   target_link_libraries(${name} PRIVATE pheagle_core benchmark::benchmark pheagle_warnings)
   if(TARGET pheagle_render)
     target_link_libraries(${name} PRIVATE pheagle_render)

@@ -41,6 +41,20 @@ if(TARGET pheagle_render)
   endif()
 endif()
 
+# [net] The network library stands alone (no pheagle_core), so its tests link
+# only pheagle_net and build in seconds. The DIS interop test runs Node with
+# the open-dis package installed under tests/net/node (scripts/setup.sh).
+file(GLOB net_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/net/*_test.cpp)
+if(net_test_sources)
+  add_executable(net_tests ${net_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/allocation_counter.cpp)
+  target_link_libraries(net_tests PRIVATE pheagle_net nlohmann_json::nlohmann_json
+    GTest::gtest GTest::gtest_main pheagle_warnings)
+  target_include_directories(net_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(net_tests PRIVATE
+    PHEAGLE_NET_NODE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/net/node")
+  gtest_discover_tests(net_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS net)
+endif()
+
 # [inceptors] An LD_PRELOAD library that makes SDL's joystick subsystem fail
 # to start, for the command-line tests of the keyboard fallback
 # (tests/cli/joystick_cli_test.cpp).
