@@ -19,5 +19,13 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# The DIS interop test's independent peer (tests/net/dis_open_dis_test.cpp):
+# open-dis from npm, where Node exists. Quiet, idempotent, never fatal: the
+# test skips with its reason when the package is absent.
+if command -v npm >/dev/null 2>&1 && [ ! -f "$root/tests/net/node/node_modules/open-dis/package.json" ]; then
+  npm install --prefix "$root/tests/net/node" --no-audit --no-fund --silent >/dev/null 2>&1 ||
+    echo "setup: npm could not install open-dis (DIS interop test will skip)"
+fi
+
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
 cmake --build "$build" -j "$(nproc)"
