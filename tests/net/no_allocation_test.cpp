@@ -1,0 +1,79 @@
+// What runs once a step on a sender or once a frame on a view allocates
+// nothing: encoding, sending, polling, filtering, interpolating, decoding
+// and dead reckoning (the counter: tests/support/allocation_counter.h).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <thread>
+
+#include "net/dead_reckoning.h"
+#include "net/dis_entity_state.h"
+#include "net/fg_net_fdm.h"
+#include "net/udp.h"
+#include "net/view_interpolation.h"
+#include "net/visual_stream.h"
+#include "support/allocation_counter.h"
+
+namespace pheagle::net {
+namespace {
+
+// The counter is live in this executable (a zero from a dead counter would
+// prove nothing).
+TEST(NetNoAllocation, TheCounterCounts) {
+  pheagle::testing::AllocationCounter counter;
+  auto* p = new std::array<std::byte, 64>;
+  delete p;
+  EXPECT_EQ(counter.count(), 1u);
+}
+
+TEST(NetNoAllocation, SendReceiveFilterAndInterpolate) {
+  UdpReceiver rx("127.0.0.1:0");
+  UdpSender tx("127.0.0.1:" + std::to_string(rx.port()));
+  VisualStreamFilter filter;
+  std::array<std::byte, kVisualDatagramBytes> buf{};
+  int received = 0;
+  std::size_t allocations = 0;
+  for (std::uint32_t seq = 1; seq <= 200; ++seq) {
+    VisualDatagram d;
+    d.sequence = seq;
+    d.state.time_s = 0.01 * seq;
+    d.state.north_ft = static_cast<double>(seq);
+    {
+      pheagle::testing::AllocationCounter counter;
+      encode_visual(d, buf);
+      tx.send(buf);
+      received += drain_into(rx, filter, d.state.time_s);
+      if (filter.previous())
+        (void)state_at_display_time(filter.previous()->state, filter.newest().state, d.state.time_s + 0.005);
+      allocations += counter.count();
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+  EXPECT_EQ(allocations, 0u);
+  EXPECT_GT(received, 100) << "the loop must really have received";
+}
+
+TEST(NetNoAllocation, FlightGearAndDisCodecsAndDeadReckoning) {
+  std::array<std::byte, 600> buf{};
+  FgNetFdm fdm, fdm_back;
+  EntityStatePdu pdu, pdu_back;
+  pdu.dr_algorithm = DeadReckoning::rvw;
+  pdu.dr_angular_velocity_body_radps = {0.1f, 0.2f, 0.3f};
+  DisSendPolicy policy;
+  policy.sent(dead_reckoning_model(pdu, 0.0));
+  pheagle::testing::AllocationCounter counter;
+  for (int i = 0; i < 100; ++i) {
+    fdm.altitude_m = i;
+    const std::size_t n = encode_fg_net_fdm(fdm, FgNetFdmVersion::v25, buf);
+    EXPECT_EQ(decode_fg_net_fdm(std::span(buf).first(n), FgNetFdmVersion::v25, fdm_back), FgNetFdmDecode::ok);
+    encode_entity_state(pdu, buf);
+    EXPECT_EQ(decode_entity_state(std::span(buf).first(kEntityStatePduBytes), pdu_back), DisDecode::ok);
+    const DeadReckonedPose pose = dead_reckon(dead_reckoning_model(pdu_back, 0.0), 0.01 * i);
+    (void)policy.due(0.01 * i, pose.position_ecef_m, pose.body_from_ecef);
+  }
+  EXPECT_EQ(counter.count(), 0u);
+}
+
+}  // namespace
+}  // namespace pheagle::net
