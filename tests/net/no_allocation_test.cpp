@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <thread>
+#include <vector>
 
 #include "net/dead_reckoning.h"
 #include "net/dis_entity_state.h"
@@ -22,9 +23,9 @@ namespace {
 // prove nothing).
 TEST(NetNoAllocation, TheCounterCounts) {
   pheagle::testing::AllocationCounter counter;
-  auto* p = new std::array<std::byte, 64>;
+  auto* p = new std::vector<double>(100);  // the vector and its buffer
   delete p;
-  EXPECT_EQ(counter.count(), 1u);
+  EXPECT_GE(counter.count(), 2u);
 }
 
 TEST(NetNoAllocation, SendReceiveFilterAndInterpolate) {
