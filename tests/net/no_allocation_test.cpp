@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "net/dead_reckoning.h"
+#include "net/dis_entity_table.h"
+#include "net/fg_net_fdm_stream.h"
 #include "net/dis_entity_state.h"
 #include "net/fg_net_fdm.h"
 #include "net/udp.h"
@@ -63,8 +65,15 @@ TEST(NetNoAllocation, FlightGearAndDisCodecsAndDeadReckoning) {
   pdu.dr_angular_velocity_body_radps = {0.1f, 0.2f, 0.3f};
   DisSendPolicy policy;
   policy.sent(dead_reckoning_model(pdu, 0.0));
+  DisEntityTable table(1, {9, 9, 9});
+  FgNetFdmStreamFilter fdm_view(FgNetFdmVersion::v25);
   pheagle::testing::AllocationCounter counter;
   for (int i = 0; i < 100; ++i) {
+    pdu.entity_id.entity = static_cast<std::uint16_t>(1 + i % 70);  // fills the table, then overflows
+    encode_entity_state(pdu, buf);
+    table.offer(std::span(buf).first(kEntityStatePduBytes), 0.01 * i);
+    table.expire(0.01 * i);
+    fdm_view.offer(std::span(buf).first(kFgNetFdmV25Bytes), 0.01 * i);
     fdm.altitude_m = i;
     const std::size_t n = encode_fg_net_fdm(fdm, FgNetFdmVersion::v25, buf);
     EXPECT_EQ(decode_fg_net_fdm(std::span(buf).first(n), FgNetFdmVersion::v25, fdm_back), FgNetFdmDecode::ok);
