@@ -18,13 +18,16 @@ if(TARGET pheagle_analysis_deps)
   target_link_libraries(pheagle_core PUBLIC pheagle_analysis_deps)
 endif()
 
-# pheagle_net: wire formats (FGNetFDM, DIS, the visual channel), geodesy and
-# UDP transport. Deliberately independent of pheagle_core (only Eigen, fmt and
-# asio) so it builds and tests in seconds and can sit under any block API.
+# pheagle_net: wire formats (FGNetFDM, DIS, the visual channel, the
+# instructor's JSON lines), geodesy and UDP transport. Deliberately
+# independent of pheagle_core (only Eigen, fmt, header-only asio and
+# nlohmann-json) so it builds and tests in seconds and can sit under any
+# block API.
 file(GLOB PHEAGLE_NET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/net/*.cpp)
 add_library(pheagle_net STATIC ${PHEAGLE_NET_SOURCES})
 target_include_directories(pheagle_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pheagle_net PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads PRIVATE pheagle_warnings)
+target_link_libraries(pheagle_net PUBLIC Eigen3::Eigen fmt::fmt Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json pheagle_warnings)
 
 # pheagle_render: GL context backends, scene, HUD, instructor UI.
 file(GLOB PHEAGLE_RENDER_SOURCES CONFIGURE_DEPENDS
