@@ -22,7 +22,7 @@ if [ "${PHEAGLE_SKIP_SANITIZE:-0}" != 1 ]; then
   asan="$root/build-asan"
   cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DPHEAGLE_SANITIZE=ON \
     -DPHEAGLE_BUILD_BENCH=OFF >/dev/null
-  cmake --build "$asan" -j "$jobs" --target sim_tests fdm_tests control_tests sources_tests io_tests
+  cmake --build "$asan" -j "$jobs" --target sim_tests fdm_tests control_tests sources_tests io_tests net_tests
   export ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp"
-  run_ctest "$asan" -L "sim|fdm|control|sources|io"
+  run_ctest "$asan" -L "sim|fdm|control|sources|io|net"
 fi

@@ -69,4 +69,23 @@ struct Fields {
 
 using BigEndian = Fields<ByteOrder::big>;
 
+// Visitors for a format's layout walk (`walk(packet, op)` calling
+// op(offset, field) for each field): one walk, written once, serves both
+// directions.
+struct BigEndianWriter {
+  std::span<std::byte> out;
+  void operator()(std::size_t off, double v) const { BigEndian::f64(out, off, v); }
+  void operator()(std::size_t off, float v) const { BigEndian::f32(out, off, v); }
+  void operator()(std::size_t off, std::uint32_t v) const { BigEndian::u32(out, off, v); }
+  void operator()(std::size_t off, std::int32_t v) const { BigEndian::i32(out, off, v); }
+};
+
+struct BigEndianReader {
+  std::span<const std::byte> in;
+  void operator()(std::size_t off, double& v) const { v = BigEndian::get_f64(in, off); }
+  void operator()(std::size_t off, float& v) const { v = BigEndian::get_f32(in, off); }
+  void operator()(std::size_t off, std::uint32_t& v) const { v = BigEndian::get_u32(in, off); }
+  void operator()(std::size_t off, std::int32_t& v) const { v = BigEndian::get_i32(in, off); }
+};
+
 }  // namespace pheagle::net

@@ -71,25 +71,13 @@ void walk(Ctrls& c, Op&& op) {
   // 644 .. 744: reserved[25], zero.
 }
 
-struct Writer {
-  std::span<std::byte> out;
-  void operator()(std::size_t off, double v) const { BE::f64(out, off, v); }
-  void operator()(std::size_t off, std::uint32_t v) const { BE::u32(out, off, v); }
-};
-
-struct Reader {
-  std::span<const std::byte> in;
-  void operator()(std::size_t off, double& v) const { v = BE::get_f64(in, off); }
-  void operator()(std::size_t off, std::uint32_t& v) const { v = BE::get_u32(in, off); }
-};
-
 }  // namespace
 
 std::size_t encode_fg_net_ctrls(const FgNetCtrls& c, std::span<std::byte> out) {
   if (out.size() < kFgNetCtrlsBytes) return 0;
   for (std::size_t i = 0; i < kFgNetCtrlsBytes; ++i) out[i] = std::byte{0};  // padding and reserved
   BE::u32(out, 0, kFgNetCtrlsVersion);
-  walk(c, Writer{out});
+  walk(c, BigEndianWriter{out});
   return kFgNetCtrlsBytes;
 }
 
@@ -97,7 +85,7 @@ FgNetCtrlsDecode decode_fg_net_ctrls(std::span<const std::byte> in, FgNetCtrls& 
   if (in.size() != kFgNetCtrlsBytes) return FgNetCtrlsDecode::wrong_size;
   if (BE::get_u32(in, 0) != kFgNetCtrlsVersion) return FgNetCtrlsDecode::wrong_version;
   FgNetCtrls c;
-  walk(c, Reader{in});
+  walk(c, BigEndianReader{in});
   out = c;
   return FgNetCtrlsDecode::ok;
 }

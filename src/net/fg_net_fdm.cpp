@@ -83,22 +83,6 @@ void walk(Fdm& f, FgNetFdmVersion version, Op&& op) {
   op(shift + 404, f.spoilers_norm);
 }
 
-struct Writer {
-  std::span<std::byte> out;
-  void operator()(std::size_t off, double v) const { BigEndian::f64(out, off, v); }
-  void operator()(std::size_t off, float v) const { BigEndian::f32(out, off, v); }
-  void operator()(std::size_t off, std::uint32_t v) const { BigEndian::u32(out, off, v); }
-  void operator()(std::size_t off, std::int32_t v) const { BigEndian::i32(out, off, v); }
-};
-
-struct Reader {
-  std::span<const std::byte> in;
-  void operator()(std::size_t off, double& v) const { v = BigEndian::get_f64(in, off); }
-  void operator()(std::size_t off, float& v) const { v = BigEndian::get_f32(in, off); }
-  void operator()(std::size_t off, std::uint32_t& v) const { v = BigEndian::get_u32(in, off); }
-  void operator()(std::size_t off, std::int32_t& v) const { v = BigEndian::get_i32(in, off); }
-};
-
 bool counts_fit(const FgNetFdm& f) {
   return f.num_engines <= kFgMaxEngines && f.num_tanks <= kFgMaxTanks && f.num_wheels <= kFgMaxWheels;
 }
@@ -110,7 +94,7 @@ std::size_t encode_fg_net_fdm(const FgNetFdm& fdm, FgNetFdmVersion version, std:
   if (out.size() < size || !counts_fit(fdm)) return 0;
   BigEndian::u32(out, 0, static_cast<std::uint32_t>(version));
   BigEndian::u32(out, 4, 0);  // padding
-  walk(fdm, version, Writer{out});
+  walk(fdm, version, BigEndianWriter{out});
   return size;
 }
 
@@ -120,7 +104,7 @@ FgNetFdmDecode decode_fg_net_fdm(std::span<const std::byte> datagram, FgNetFdmVe
   if (BigEndian::get_u32(datagram, 0) != static_cast<std::uint32_t>(expected))
     return FgNetFdmDecode::wrong_version;
   FgNetFdm f;
-  walk(f, expected, Reader{datagram});
+  walk(f, expected, BigEndianReader{datagram});
   // FlightGear would index past its arrays; refuse rather than clamp.
   if (!counts_fit(f)) return FgNetFdmDecode::bad_count;
   out = f;

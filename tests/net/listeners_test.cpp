@@ -10,24 +10,16 @@
 
 #include "net/dis_entity_table.h"
 #include "net/fg_net_fdm_stream.h"
+#include "net/loopback.h"
 #include "net/udp.h"
 
 namespace pheagle::net {
 namespace {
 
 using namespace std::chrono_literals;
+using test::drain_until;
+using test::loopback_to;
 
-template <typename Filter>
-int drain_until(UdpReceiver& rx, Filter& f, int expected, double now_s = 0.0) {
-  int got = 0;
-  const auto deadline = std::chrono::steady_clock::now() + 2s;
-  while (got < expected && std::chrono::steady_clock::now() < deadline) {
-    const int n = drain_into(rx, f, now_s);
-    got += n;
-    if (n == 0) std::this_thread::sleep_for(1ms);
-  }
-  return got;
-}
 
 std::vector<std::byte> fdm(FgNetFdmVersion v, double altitude_m) {
   FgNetFdm f;
@@ -39,7 +31,7 @@ std::vector<std::byte> fdm(FgNetFdmVersion v, double altitude_m) {
 
 TEST(FgNetFdmListener, OnlyTheConfiguredVersionIsApplied) {
   UdpReceiver rx("127.0.0.1:0");
-  UdpSender tx("127.0.0.1:" + std::to_string(rx.port()));
+  UdpSender tx(loopback_to(rx));
   FgNetFdmStreamFilter view(FgNetFdmVersion::v25);
   tx.send(fdm(FgNetFdmVersion::v25, 100));
   tx.send(fdm(FgNetFdmVersion::v24, 999));  // a 2020.3 sender: 408 bytes
@@ -76,7 +68,7 @@ std::vector<std::byte> pdu(std::uint8_t exercise, DisEntityId id, double x_m, st
 
 TEST(DisListener, KeepsOtherEntitiesOfOurExerciseOnly) {
   UdpReceiver rx("127.0.0.1:0");
-  UdpSender tx("127.0.0.1:" + std::to_string(rx.port()));
+  UdpSender tx(loopback_to(rx));
   const DisEntityId own{1, 1, 1}, wingman{1, 1, 2}, tanker{2, 5, 9};
   DisEntityTable table(3, own);
   tx.send(pdu(3, wingman, 6378137.0));

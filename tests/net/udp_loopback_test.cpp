@@ -1,5 +1,6 @@
 // Real sockets on 127.0.0.1: what a view's listener does with loss,
 // duplication, reordering, garbage, truncated and oversized datagrams.
+#include "net/loopback.h"
 #include "net/udp.h"
 
 #include <gtest/gtest.h>
@@ -16,6 +17,8 @@ namespace pheagle::net {
 namespace {
 
 using namespace std::chrono_literals;
+using test::drain_until;
+using test::loopback_to;
 
 std::vector<std::byte> visual(std::uint32_t seq) {
   VisualDatagram d;
@@ -27,23 +30,11 @@ std::vector<std::byte> visual(std::uint32_t seq) {
   return b;
 }
 
-// Offers whatever arrives until `expected` datagrams came or 2 s passed.
-int drain_until(UdpReceiver& rx, VisualStreamFilter& f, int expected) {
-  int got = 0;
-  const auto deadline = std::chrono::steady_clock::now() + 2s;
-  while (got < expected && std::chrono::steady_clock::now() < deadline) {
-    const int n = drain_into(rx, f, 0.0);
-    got += n;
-    if (n == 0) std::this_thread::sleep_for(1ms);
-  }
-  return got;
-}
 
-std::string to(const UdpReceiver& rx) { return "127.0.0.1:" + std::to_string(rx.port()); }
 
 TEST(UdpLoopback, ADatagramArrivesWhole) {
   UdpReceiver rx("127.0.0.1:0");
-  UdpSender tx(to(rx));
+  UdpSender tx(loopback_to(rx));
   ASSERT_NE(rx.port(), 0);
   EXPECT_FALSE(rx.poll()) << "nothing sent yet: poll must return at once, empty";
   const std::vector<std::byte> sent = visual(5);
@@ -58,7 +49,7 @@ TEST(UdpLoopback, ADatagramArrivesWhole) {
 
 TEST(UdpLoopback, EveryBadDatagramIsCountedAndNeverApplied) {
   UdpReceiver rx("127.0.0.1:0");
-  UdpSender tx(to(rx));
+  UdpSender tx(loopback_to(rx));
   VisualStreamFilter f;
   // 1, 2, (3 lost), 5, 4 (reordered), 5 (duplicate), 6, then garbage,
   // a truncated 7, an oversized 7, an FGNetFDM packet on the wrong port,
