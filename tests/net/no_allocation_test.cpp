@@ -10,6 +10,7 @@
 
 #include "net/dead_reckoning.h"
 #include "net/dis_entity_table.h"
+#include "net/dis_publisher.h"
 #include "net/fg_net_fdm_stream.h"
 #include "net/dis_entity_state.h"
 #include "net/fg_net_fdm.h"
@@ -67,8 +68,13 @@ TEST(NetNoAllocation, FlightGearAndDisCodecsAndDeadReckoning) {
   policy.sent(dead_reckoning_model(pdu, 0.0));
   DisEntityTable table(1, {9, 9, 9});
   FgNetFdmStreamFilter fdm_view(FgNetFdmVersion::v25);
+  DisPublisher publisher(FlatEarthOrigin{0.6, -2.1, 10, 0.3}, DisIdentity{}, {}, 10.0);
+  VehicleSnapshot vehicle;
   pheagle::testing::AllocationCounter counter;
   for (int i = 0; i < 100; ++i) {
+    vehicle.north_ft = 2.0 * i;
+    publisher.step(vehicle, 0.01 * i, 0.01 * i, buf);
+    (void)fg_net_fdm_from_vehicle(FlatEarthOrigin{}, vehicle);
     pdu.entity_id.entity = static_cast<std::uint16_t>(1 + i % 70);  // fills the table, then overflows
     encode_entity_state(pdu, buf);
     table.offer(std::span(buf).first(kEntityStatePduBytes), 0.01 * i);
