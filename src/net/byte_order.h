@@ -72,6 +72,13 @@ using BigEndian = Fields<ByteOrder::big>;
 // Visitors for a format's layout walk (`walk(packet, op)` calling
 // op(offset, field) for each field): one walk, written once, serves both
 // directions.
+// An array field: its elements back to back from off (the wire formats
+// here pack arrays without gaps).
+template <typename Array, typename Op>
+void walk_array(std::size_t off, Array& array, Op& op) {
+  for (std::size_t i = 0; i < array.size(); ++i) op(off + i * sizeof(array[0]), array[i]);
+}
+
 struct BigEndianWriter {
   std::span<std::byte> out;
   void operator()(std::size_t off, double v) const { BigEndian::f64(out, off, v); }

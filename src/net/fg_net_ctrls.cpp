@@ -10,10 +10,7 @@ using BE = BigEndian;
 // One walk over the layout for both directions (see fg_net_fdm.cpp).
 template <typename Ctrls, typename Op>
 void walk(Ctrls& c, Op&& op) {
-  auto each = [&](std::size_t off, auto& array) {
-    const std::size_t stride = sizeof(array[0]);
-    for (std::size_t i = 0; i < array.size(); ++i) op(off + i * stride, array[i]);
-  };
+  auto each = [&](std::size_t off, auto& array) { walk_array(off, array, op); };
   op(8, c.aileron_norm);
   op(16, c.elevator_norm);
   op(24, c.rudder_norm);

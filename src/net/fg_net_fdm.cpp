@@ -11,9 +11,7 @@ namespace {
 // verified in the reference), v25 inserts 144 bytes of tank data at 304.
 template <typename Fdm, typename Op>
 void walk(Fdm& f, FgNetFdmVersion version, Op&& op) {
-  auto each = [&](std::size_t off, std::size_t stride, auto& array) {
-    for (std::size_t i = 0; i < array.size(); ++i) op(off + i * stride, array[i]);
-  };
+  auto each = [&](std::size_t off, auto& array) { walk_array(off, array, op); };
   op(8, f.longitude_rad);
   op(16, f.latitude_rad);
   op(24, f.altitude_m);
@@ -40,34 +38,34 @@ void walk(Fdm& f, FgNetFdmVersion version, Op&& op) {
   op(112, f.stall_warning);
   op(116, f.slip_deg);
   op(120, f.num_engines);
-  each(124, 4, f.eng_state);
-  each(140, 4, f.rpm);
-  each(156, 4, f.fuel_flow_galph);
-  each(172, 4, f.fuel_px_psi);
-  each(188, 4, f.egt_degf);
-  each(204, 4, f.cht_degf);
-  each(220, 4, f.mp_osi);
-  each(236, 4, f.tit);
-  each(252, 4, f.oil_temp_degf);
-  each(268, 4, f.oil_px_psi);
+  each(124, f.eng_state);
+  each(140, f.rpm);
+  each(156, f.fuel_flow_galph);
+  each(172, f.fuel_px_psi);
+  each(188, f.egt_degf);
+  each(204, f.cht_degf);
+  each(220, f.mp_osi);
+  each(236, f.tit);
+  each(252, f.oil_temp_degf);
+  each(268, f.oil_px_psi);
   op(284, f.num_tanks);
-  each(288, 4, f.fuel_quantity_gal);
+  each(288, f.fuel_quantity_gal);
   std::size_t shift = 0;
   if (version == FgNetFdmVersion::v25) {
     // FlightGear next forgets to byte-swap tank_selected (native_structs.cxx
     // drops htonl's result); PhEagle writes it big-endian like every field.
-    each(304, 4, f.tank_selected);
-    each(320, 8, f.capacity_m3);
-    each(352, 8, f.unusable_m3);
-    each(384, 8, f.density_kgpm3);
-    each(416, 8, f.level_m3);
+    each(304, f.tank_selected);
+    each(320, f.capacity_m3);
+    each(352, f.unusable_m3);
+    each(384, f.density_kgpm3);
+    each(416, f.level_m3);
     shift = 144;
   }
   op(shift + 304, f.num_wheels);
-  each(shift + 308, 4, f.wow);
-  each(shift + 320, 4, f.gear_pos_norm);
-  each(shift + 332, 4, f.gear_steer_norm);
-  each(shift + 344, 4, f.gear_compression_norm);
+  each(shift + 308, f.wow);
+  each(shift + 320, f.gear_pos_norm);
+  each(shift + 332, f.gear_steer_norm);
+  each(shift + 344, f.gear_compression_norm);
   op(shift + 356, f.cur_time_unix_s);
   op(shift + 360, f.warp_s);
   op(shift + 364, f.visibility_m);

@@ -52,7 +52,8 @@ double prime_vertical_radius_m(double lat_rad);
 double meridian_radius_m(double lat_rad);
 
 Eigen::Vector3d geodetic_to_ecef_m(const Geodetic& g);
-// Exact to < 1e-9 m anywhere above -1000 km (iterated Bowring, a few rounds).
+// Fixed-point iteration on latitude; round trips with geodetic_to_ecef_m to
+// 1e-12 rad and 1e-8 m from -400 m to 400 km (tests/net/geodesy_test.cpp).
 Geodetic ecef_to_geodetic(const Eigen::Vector3d& ecef_m);
 
 // R_EN: columns are the local north, east and down unit vectors in ECEF, so
