@@ -5,7 +5,10 @@
 // package is not installed (scripts/setup.sh installs it when Node exists).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
