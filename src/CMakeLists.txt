@@ -7,6 +7,7 @@
 #   fdm, control, sources, io    block families and their models (-> sim)
 #   analysis  modes, fits, plots (-> sim, fdm)
 #   app       scenarios, flights, the block registry (-> all of the above)
+#   net       wire formats, geodesy, UDP (-> sim)
 #   render    GL contexts, scene, views (-> sim)
 #   hud       symbology (-> render)
 #   view      frames: scene + HUD composed, off-screen runs (-> render, hud)
@@ -49,6 +50,13 @@ endif()
 pheagle_layer(pheagle_app app)
 target_link_libraries(pheagle_app PUBLIC pheagle_sim pheagle_fdm pheagle_control pheagle_sources
   pheagle_io pheagle_analysis)
+
+# Wire formats (FGNetFDM, DIS, the visual channel, the instructor's JSON
+# lines), geodesy and UDP transport: only the framework's vehicle snapshot
+# of ours, so it builds and tests in seconds.
+pheagle_layer(pheagle_net net)
+target_link_libraries(pheagle_net PUBLIC pheagle_sim Eigen3::Eigen fmt::fmt Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
 
 # Everything without a GL or window dependency, for tests and benchmarks.
 add_library(pheagle_core INTERFACE)
