@@ -18,6 +18,16 @@ if(TARGET pheagle_analysis_deps)
   target_link_libraries(pheagle_core PUBLIC pheagle_analysis_deps)
 endif()
 
+# pheagle_cab: the cab's cards (register drivers, sim/port/comedi backends),
+# the cab file, the channel math and the I/O node transport (asio UDP).
+file(GLOB PHEAGLE_CAB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cab/*.cpp)
+add_library(pheagle_cab STATIC ${PHEAGLE_CAB_SOURCES})
+target_include_directories(pheagle_cab PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+pkg_check_modules(COMEDILIB REQUIRED IMPORTED_TARGET comedilib)
+target_link_libraries(pheagle_cab PUBLIC pheagle_core PRIVATE PkgConfig::COMEDILIB pheagle_warnings)
+# asio is header-only (libasio-dev), used without Boost.
+target_compile_definitions(pheagle_cab PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
+
 # pheagle_render: GL context backends, scene, HUD, instructor UI.
 file(GLOB PHEAGLE_RENDER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
@@ -35,7 +45,7 @@ endif()
 
 file(GLOB PHEAGLE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(pheagle main.cpp ${PHEAGLE_CLI_SOURCES})
-target_link_libraries(pheagle PRIVATE pheagle_core CLI11::CLI11 pheagle_warnings)
+target_link_libraries(pheagle PRIVATE pheagle_core pheagle_cab CLI11::CLI11 pheagle_warnings)
 if(TARGET pheagle_render)
   target_link_libraries(pheagle PRIVATE pheagle_render)
   target_compile_definitions(pheagle PRIVATE PHEAGLE_HAVE_RENDER=1)

@@ -1,0 +1,35 @@
+#include "cab/cab_cycle.h"
+
+#include "sim/input_error.h"
+
+namespace pheagle::cab {
+
+CabCycle::CabCycle(const CabDefinition& cab, double dt_s, AdConverter& ad, DaConverter& da16,
+                   DaConverter& da12)
+    : cab_(cab), ad_(ad), da_{&da16, &da12}, scaler_(cab, dt_s) {
+  for (const AdChannel& ch : cab.ad_channels) PHEAGLE_ASSERT(ch.channel < ad.channel_count());
+}
+
+const CabScan& CabCycle::run(const DaValues& values) {
+  scan_.all_fresh = true;
+  for (std::size_t i = 0; i < cab_.ad_channels.size(); ++i) {
+    scan_.ad[i] = ad_.read(cab_.ad_channels[i].channel);
+    volts_[i] = scan_.ad[i].volts_V;
+    fresh_[i] = scan_.ad[i].fresh;
+    scan_.all_fresh = scan_.all_fresh && fresh_[i];
+  }
+  scaler_.update(volts_, fresh_);
+  scan_.ad_value = scaler_.values();
+  scan_.ad_faults = ad_.fault_count();
+
+  gauge_outputs(cab_, values, scan_.da_V);
+  for (std::size_t i = 0; i < cab_.da_channels.size(); ++i) {
+    const DaChannel& ch = cab_.da_channels[i];
+    DaConverter& card = *da_[static_cast<std::size_t>(ch.card)];
+    // A card with fewer channels (a small comedi board) leaves the rest unwired.
+    scan_.da_code[i] = ch.channel < card.channel_count() ? card.write(ch.channel, scan_.da_V[i]) : 0;
+  }
+  return scan_;
+}
+
+}  // namespace pheagle::cab
