@@ -31,6 +31,8 @@ class IoNode {
          double timeout_s = default_link_timeout_s);
 
   void poll(double now_s);
+  // For the node's loop: sleeps until a datagram waits or `timeout_s` passes.
+  bool wait(double timeout_s) { return socket_.wait_readable(timeout_s); }
 
   bool sim_silent() const { return sim_silent_; }
   const LinkCounters& counters() const { return health_.counters(); }

@@ -39,8 +39,10 @@ int NodeLink::poll_inputs(double now_s) {
     const DecodeResult r = decode(std::span<const std::uint8_t>(rx_.data(), *n), DatagramKind::inputs,
                                   max_ad_channels, in_);
     if (health_.judge(r, in_, now_s) != LinkHealth::Verdict::accept) continue;
-    if (in_.echo != 0 && sequence_ - in_.echo < sent_at_s_.size())
+    if (in_.echo != 0 && sequence_ - in_.echo < sent_at_s_.size()) {
       last_rtt_s_ = now_s - sent_at_s_[in_.echo % sent_at_s_.size()];
+      answered_ = in_.echo;
+    }
     if (in_.heartbeat) continue;
     node_faults_ = in_.faults;
     for (std::size_t i = 0; i < cab_.ad_channels.size(); ++i)

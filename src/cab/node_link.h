@@ -28,12 +28,17 @@ class NodeLink {
   void send_outputs(const DaValues& da_V, double now_s);  // da_V by da_channels index
   void send_heartbeat(double now_s);
   int poll_inputs(double now_s);  // number of datagrams applied
+  // For tests and benchmarks only: sleeps until an answer waits or the time passes.
+  bool wait(double timeout_s) { return socket_.wait_readable(timeout_s); }
 
   const AdValues& values() const { return scaler_.values(); }  // by ad_channels index
   const AdValues& volts() const { return volts_; }             // by ad_channels index
   bool fault() const { return fault_; }
   std::uint32_t node_ad_faults() const { return node_faults_; }
   double last_round_trip_s() const { return last_rtt_s_; }
+  // The last sequence sent, and the last one the node's answers echoed.
+  std::uint32_t sequence() const { return sequence_; }
+  std::uint32_t answered() const { return answered_; }
   const LinkCounters& counters() const { return health_.counters(); }
 
  private:
@@ -49,6 +54,7 @@ class NodeLink {
   std::uint32_t sequence_ = 0;
   std::uint32_t node_faults_ = 0;
   double last_rtt_s_ = 0.0;
+  std::uint32_t answered_ = 0;
   std::array<double, 256> sent_at_s_{};  // by sequence % 256, for the round trip
   AdValues volts_{};
   std::array<bool, max_ad_channels> fresh_{};

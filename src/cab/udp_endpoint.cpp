@@ -2,6 +2,9 @@
 
 #include <asio/ip/address.hpp>
 #include <asio/ip/udp.hpp>
+#include <poll.h>
+
+#include <cmath>
 #include <stdexcept>
 
 namespace pheagle::cab {
@@ -53,6 +56,16 @@ bool UdpEndpoint::send(std::span<const std::uint8_t> bytes, const asio::ip::udp:
   asio::error_code ec;
   socket_.send_to(asio::buffer(bytes.data(), bytes.size()), to, 0, ec);
   return !ec;
+}
+
+}  // namespace pheagle::cab
+
+namespace pheagle::cab {
+
+bool UdpEndpoint::wait_readable(double timeout_s) {
+  pollfd p{socket_.native_handle(), POLLIN, 0};
+  const int ms = static_cast<int>(std::ceil(std::max(0.0, timeout_s) * 1e3));
+  return ::poll(&p, 1, ms) > 0;
 }
 
 }  // namespace pheagle::cab

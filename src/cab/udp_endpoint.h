@@ -26,6 +26,10 @@ class UdpEndpoint {
   // Sends without waiting; false when the kernel refused (counted by the caller).
   bool send(std::span<const std::uint8_t> bytes, const asio::ip::udp::endpoint& to);
 
+  // Blocks until a datagram is waiting or `timeout_s` has passed (for a
+  // node's loop, which has nothing else to do; never called in a sim step).
+  bool wait_readable(double timeout_s);
+
   asio::io_context& context() { return io_; }
 
  private:
