@@ -46,7 +46,23 @@ void PortIoBus::outb(std::uint16_t port, std::uint8_t value) { ::outb(value, por
 std::uint16_t PortIoBus::inw(std::uint16_t port) { return ::inw(port); }
 void PortIoBus::outw(std::uint16_t port, std::uint16_t value) { ::outw(value, port); }
 
+bool port_access_available(const std::vector<PortRange>& ranges, std::string& why) {
+  for (const PortRange& r : ranges) {
+    if (ioperm(r.base, r.length, 1) != 0) {
+      why = fmt::format("ioperm(0x{:x}, {}) failed: {}", r.base, r.length, std::strerror(errno));
+      return false;
+    }
+    ioperm(r.base, r.length, 0);
+  }
+  return true;
+}
+
 #else
+
+bool port_access_available(const std::vector<PortRange>&, std::string& why) {
+  why = "not an x86 machine";
+  return false;
+}
 
 PortIoBus::PortIoBus(std::vector<PortRange> ranges) : ranges_(std::move(ranges)) {
   throw std::runtime_error("the port backend needs an x86 machine (ISA I/O ports); use sim or comedi");
@@ -59,10 +75,14 @@ void PortIoBus::outw(std::uint16_t, std::uint16_t) {}
 
 #endif
 
-std::unique_ptr<CabCards> open_port_cards(const CabDefinition& cab) {
+std::vector<PortRange> card_port_ranges(const CabDefinition& cab) {
   std::vector<PortRange> ranges{{cab.ad.base, 16}};
   for (const CardConfig& d : cab.da) ranges.push_back({d.base, static_cast<std::uint16_t>(2 * d.channels)});
-  auto bus = std::make_unique<PortIoBus>(std::move(ranges));
+  return ranges;
+}
+
+std::unique_ptr<CabCards> open_port_cards(const CabDefinition& cab) {
+  auto bus = std::make_unique<PortIoBus>(card_port_ranges(cab));
   return std::make_unique<RegisterCabCards>(
       cab, std::move(bus),
       fmt::format("I/O ports: A/D at 0x{:x}, D/A at 0x{:x} and 0x{:x}", cab.ad.base, cab.da[0].base, cab.da[1].base));

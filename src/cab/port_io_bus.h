@@ -34,6 +34,14 @@ class PortIoBus final : public PortBus {
   std::vector<PortRange> ranges_;
 };
 
+struct CabDefinition;
+// The I/O ports of the cab file's three cards.
+std::vector<PortRange> card_port_ranges(const CabDefinition& cab);
+
+// Whether ioperm would grant `ranges` here, touching no port (for `cab
+// list`); `why` says what refused it.
+bool port_access_available(const std::vector<PortRange>& ranges, std::string& why);
+
 // The message for a refused ioperm (errno text), also used by `cab list`.
 std::string port_permission_advice(const std::string& reason);
 
