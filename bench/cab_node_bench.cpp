@@ -40,9 +40,11 @@ struct NodeThread {
       }
     });
   }
-  ~NodeThread() {
+  ~NodeThread() { finish(); }
+  // Stops the node's loop, so its counters can be read without a race.
+  void finish() {
     stop = true;
-    thread.join();
+    if (thread.joinable()) thread.join();
   }
   std::unique_ptr<CabCards> cards;
   IoNode node;
@@ -110,9 +112,7 @@ void BM_NodeStream1kHz(benchmark::State& state) {
     }
     sleep_until_s(monotonic_s() + 0.02);  // the last datagrams land
     link.poll_inputs(monotonic_s());
-    nt.stop = true;
-    nt.thread.join();
-    nt.thread = std::thread([] {});
+    nt.finish();
     const LinkCounters& n = nt.node.counters();
     state.counters["sent"] = steps;
     state.counters["node_received"] = static_cast<double>(n.received);

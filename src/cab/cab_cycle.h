@@ -23,6 +23,7 @@ struct CabScan {
 
 class CabCycle {
  public:
+  // Keeps references to `cab` and the cards: they must outlive the cycle.
   CabCycle(const CabDefinition& cab, double dt_s, AdConverter& ad, DaConverter& da16, DaConverter& da12);
 
   // `values` by da_channels index (rest_values() for the gauges nothing drives).

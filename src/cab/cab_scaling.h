@@ -16,6 +16,7 @@ using DaValues = std::array<double, max_da_channels>;
 
 class CabInputScaler {
  public:
+  // Keeps a reference to `cab`, which must outlive the scaler.
   CabInputScaler(const CabDefinition& cab, double dt_s);
 
   // A channel that is not fresh keeps its last value (the card did not

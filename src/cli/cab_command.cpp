@@ -7,9 +7,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iostream>
 #include <memory>
+#include <sstream>
 #include <thread>
 
+#include "cab/ad_replay.h"
+#include "cab/cab_calibration.h"
 #include "cab/cab_cards.h"
 #include "cab/cab_cycle.h"
 #include "cab/cab_file.h"
@@ -41,6 +46,10 @@ struct CabArgs {
   double timeout_ms = 50.0;
   double seconds_per_gauge = 4.0;
   double rate_Hz = 50.0;
+  std::vector<int> channels{0, 1, 2, 7, 12};  // calibrate: the pilot's controls
+  double dead_band = 0.0;
+  std::string output;
+  std::string sim_replay;
 };
 
 CabDefinition load(const CabArgs& a) { return load_cab_file(a.cab_file.empty() ? default_cab_file() : std::filesystem::path(a.cab_file)); }
@@ -170,6 +179,67 @@ int io_node(const CabArgs& a) {
   return 0;
 }
 
+// The mean of 20 conversions over 0.1 s, so a trembling hand averages out.
+double settled_volts(CabCards& cards, int channel) {
+  double sum_V = 0.0;
+  for (int k = 0; k < 20; ++k) {
+    sum_V += cards.ad().read(channel).volts_V;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return sum_V / 20.0;
+}
+
+int calibrate(const CabArgs& a) {
+  const CabDefinition cab = load(a);
+  auto cards = open_cards(cab, a);
+  // With the sim backend a CSV of channel voltages stands in for the hands:
+  // replay time advances one second per prompt answered.
+  std::unique_ptr<AdReplay> replay;
+  if (!a.sim_replay.empty()) {
+    if (!cards->sim()) throw std::runtime_error("--sim-replay needs --backend sim");
+    replay = std::make_unique<AdReplay>(a.sim_replay);
+  }
+  int prompt = 0;
+  auto read_at = [&](const std::string& ask, int channel) {
+    fmt::print("{} and press Enter: ", ask);
+    std::fflush(stdout);
+    std::string line;
+    if (!std::getline(std::cin, line)) throw std::runtime_error("calibration stopped: no more input");
+    if (replay) replay->apply(static_cast<double>(prompt), *cards->sim());
+    ++prompt;
+    const double v = settled_volts(*cards, channel);
+    fmt::print("{:.4f} V\n", v);
+    return v;
+  };
+  std::ifstream in(cab.file);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string updated = text.str();
+  for (int channel : a.channels) {
+    const int i = [&] {
+      for (std::size_t k = 0; k < cab.ad_channels.size(); ++k)
+        if (cab.ad_channels[k].channel == channel) return static_cast<int>(k);
+      throw std::runtime_error(fmt::format("the cab file has no [[ad]] with channel = {}", channel));
+    }();
+    const AdChannel& ch = cab.ad_channels[static_cast<std::size_t>(i)];
+    const bool centred = ch.min < 0.0 && ch.max > 0.0;  // a stick or pedals, not a throttle
+    fmt::print("\n{} (A/D channel {}), range {} .. {}\n", ch.name, ch.channel, ch.min, ch.max);
+    CalibrationReadings r;
+    if (centred) r.centre_V = read_at("  Release it to its centre", channel);
+    r.at_min_V = read_at(fmt::format("  Hold it at its {} end", ch.min), channel);
+    r.at_max_V = read_at(fmt::format("  Hold it at its {} end", ch.max), channel);
+    const ChannelCalibration c = calibration_from(r, centred, a.dead_band);
+    fmt::print("  centre {:.4f} V, ends {:.4f} .. {:.4f} V, negate {}\n", c.calibration.centre_V, c.calibration.low_V,
+               c.calibration.high_V, c.negate);
+    updated = with_calibration(updated, channel, c);
+  }
+  const std::string out = a.output.empty() ? cab.file : a.output;
+  parse_cab(updated, out);  // never write a file that would not load
+  std::ofstream(out) << updated;
+  fmt::print("\nWrote the calibration of {} channels to {}\n", a.channels.size(), out);
+  return 0;
+}
+
 void add_cab_options(CLI::App* c, CabArgs& a) {
   c->add_option("--cab", a.cab_file, "Cab file (default aircraft/cab/pheagle2.toml)");
   c->add_option("--backend", a.backend, "Cards: sim (simulated, default), port (x86 I/O ports), comedi")
@@ -192,8 +262,16 @@ void add_cab_commands(CLI::App& app, std::function<int()>& action) {
   add_cab_options(s, *a);
   s->add_option("--seconds-per-gauge", a->seconds_per_gauge, "Up and back down, per gauge (default 4)")->check(CLI::PositiveNumber);
   s->add_option("--rate", a->rate_Hz, "Updates per second (default 50)")->check(CLI::Range(1.0, 1000.0));
-  c->callback([&action, a, l, k, s] {
+  auto* cal = c->add_subcommand("calibrate", "Interactive: centre and ends of each pilot control, written into the cab file");
+  add_cab_options(cal, *a);
+  cal->add_option("--channels", a->channels, "A/D channels to calibrate (default 0 1 2 7 12: throttles, stick, pedals)");
+  cal->add_option("--dead-band", a->dead_band, "Dead band about the centre, a fraction of the half range (default 0)")
+      ->check(CLI::Range(0.0, 0.5));
+  cal->add_option("--output", a->output, "Write here instead of over the cab file");
+  cal->add_option("--sim-replay", a->sim_replay, "With --backend sim: A/D volts from a CSV (time_s, ad0_V..ad15_V), 1 s per prompt");
+  c->callback([&action, a, l, k, s, cal] {
     if (k->parsed()) action = [a] { return check(*a); };
+    else if (cal->parsed()) action = [a] { return calibrate(*a); };
     else if (s->parsed()) action = [a] { return sweep_gauges(*a); };
     else action = [a] { return list(*a); };
     (void)l;
