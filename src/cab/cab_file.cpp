@@ -86,6 +86,7 @@ AdChannel ad_channel_of(const Config& c, const CabDefinition& cab) {
 
 DaChannel da_channel_of(const Config& c, const CabDefinition& cab) {
   DaChannel ch;
+  if (!c.has("card")) c.fail("card", "\"da16\" or \"da12\"", "nothing (the key is required)");
   const std::string card = c.choice("card", {cab.da_card_names[0], cab.da_card_names[1]}, "");
   ch.card = card == cab.da_card_names[0] ? 0 : 1;
   const CardConfig& cc = cab.da[static_cast<std::size_t>(ch.card)];

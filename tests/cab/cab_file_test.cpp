@@ -154,6 +154,7 @@ TEST(CabFileErrors, OtherCardAndChannelMistakes) {
   EXPECT_CAB_ERROR(kCards + kAd0 + "calibration = { dead_band = 1.0 }\n", 13, "0 <= dead_band < 1");
   EXPECT_CAB_ERROR(kCards + kAd0 + "smoothing_cutoff_Hz = -1.0\n", 13, "a cutoff >= 0 Hz");
   EXPECT_CAB_ERROR(kCards + "[[ad]]\nname = \"a_nd\"\n", 10, "channel", "the key is required");
+  EXPECT_CAB_ERROR(kCards + "[[da]]\ngauge = \"g\"\nsignal = \"g_nd\"\nchannel = 1\n", 10, "da16", "the key is required");
 }
 
 }  // namespace
