@@ -94,19 +94,25 @@ int check(const CabArgs& a) {
   }
   fmt::print("\nD/A {:<5} {:>3} {:<25} {:<24} {:>10} {:>9} {:>6}\n", "card", "ch", "gauge", "signal", "value", "volts_V", "code");
   const DaValues rest = rest_values(cab);
+  int unheld = 0;  // simulated D/A outputs that do not hold what was written
   for (std::size_t i = 0; i < cab.da_channels.size(); ++i) {
     const DaChannel& ch = cab.da_channels[i];
-    // The simulated cards report what their outputs hold (a dead card holds nothing new).
+    // The simulated cards report what their outputs hold (a dead card holds
+    // nothing new); real D/A cards are write-only, so their volts are the commanded ones.
     const double out_V = cards->sim() ? cards->sim()->da_output(ch.card, ch.channel) : s.da_V[i];
+    const CardSpan& span = cab.da[static_cast<std::size_t>(ch.card)].span;
+    unheld += std::abs(out_V - span.volts_of(span.code_of(s.da_V[i]))) > 1e-9;
     fmt::print("    {:<5} {:>3} {:<25} {:<24} {:>10.4g} {:>9.4f} {:>6}{}\n", cab.da_card_names[static_cast<std::size_t>(ch.card)],
                ch.channel, ch.gauge, ch.signal, ch.role == DaRole::force ? 0.0 : rest[i], out_V, s.da_code[i],
                ch.role == DaRole::force ? "  (force)" : "");
   }
   fmt::print("\nFaults: {} of {} A/D channels did not answer; {} conversion timeouts in total.\n", silent,
              cab.ad_channels.size(), s.ad_faults);
-  if (cards->sim()) fmt::print("D/A volts_V: read back from the simulated cards' outputs.\n");
+  if (cards->sim())
+    fmt::print("D/A volts_V: read back from the simulated cards' outputs; {} of {} do not hold what was written.\n",
+               unheld, cab.da_channels.size());
   fmt::print("{}\n", kForceWarning);
-  return silent == 0 ? 0 : 1;
+  return silent == 0 && unheld == 0 ? 0 : 1;
 }
 
 int sweep_gauges(const CabArgs& a) {

@@ -45,6 +45,16 @@ TEST(CabCli, CheckWithADeadCardExitsOne) {
   EXPECT_NE(r.output.find("Faults: 16 of 16 A/D channels did not answer; 16 conversion timeouts"), std::string::npos) << r.output;
 }
 
+TEST(CabCli, CheckWithADeadDaCardExitsOne) {
+  const auto r = run_pheagle("cab check --backend sim --sim-fault dead-da16");
+  EXPECT_EQ(r.code, 1) << r.output;
+  // Of the 15 channels on the 16-bit card, those whose rest is not 0 V
+  // (the power-on output) show the card ignored the write: altimeter, g
+  // meter, vertical deviation, angle of attack, Mach, airspeed, both rpm.
+  EXPECT_NE(r.output.find("8 of 29 do not hold what was written"), std::string::npos) << r.output;
+  EXPECT_NE(run_pheagle("cab check").output.find("0 of 29 do not hold"), std::string::npos);
+}
+
 TEST(CabCli, BadCabFileIsBadInputWithItsPlace) {
   const auto dir = std::filesystem::temp_directory_path() / ("pheagle_cab_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
