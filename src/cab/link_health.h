@@ -2,7 +2,8 @@
 // What both ends of the I/O node link keep about the datagrams they receive:
 // which to apply (sequence numbers strictly increasing; after a silence any
 // sequence starts afresh, so a restarted peer is picked up), when the peer
-// fell silent, and counters of everything dropped.
+// fell silent, and counters of everything dropped. Sequence numbers are
+// 32 bits: at 1 kHz they wrap after 49 days, beyond any session.
 #include <cstdint>
 
 #include "cab/node_datagram.h"

@@ -134,6 +134,18 @@ TEST(IoNodeLoopback, DuplicatesAndReorderedDatagramsAreNotApplied) {
   EXPECT_EQ(lb.node.counters().applied, 2u);
 }
 
+TEST(IoNodeLoopback, LostDatagramsLeaveAGapAndTheNextOneApplies) {
+  Loopback lb;
+  RawSim raw(lb.node.port());
+  raw.send(1, 1.0);
+  settle_node(lb.node, 1);
+  raw.send(5, -2.0);  // 2, 3 and 4 were lost on the way
+  settle_node(lb.node, 2);
+  EXPECT_NEAR(lb.out_V("airspeed"), -2.0, k16_V);
+  EXPECT_EQ(lb.node.counters().applied, 2u);
+  EXPECT_EQ(lb.node.counters().stale + lb.node.counters().duplicate + lb.node.counters().malformed, 0u);
+}
+
 TEST(IoNodeLoopback, SilentSimZeroesForcesWithinTheTimeoutAndHoldsGauges) {
   Loopback lb;
   RawSim raw(lb.node.port());
