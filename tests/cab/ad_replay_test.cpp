@@ -2,7 +2,6 @@
 // the full scan: the voltages of the file, interpolated, come back as the
 // engineering values the channel math gives; a missing column is bad input.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -11,6 +10,7 @@
 #include "cab/cab_cards.h"
 #include "cab/cab_cycle.h"
 #include "cab/cab_file.h"
+#include "cab/cab_test_files.h"
 #include "cab/sim_cab_cards.h"
 #include "sim/input_error.h"
 #include "support/allocation_counter.h"
@@ -18,29 +18,15 @@
 namespace pheagle::cab {
 namespace {
 
-struct TempDir {
-  std::filesystem::path path = std::filesystem::temp_directory_path() / ("pheagle_ad_replay_" + std::to_string(::getpid()));
-  TempDir() { std::filesystem::create_directories(path); }
-  ~TempDir() { std::filesystem::remove_all(path); }
-};
+using test::TempDir;
 
 // Channel c at row r: c / 4 - 2 + r volts; rows at 0, 1 and 2 s.
 std::filesystem::path write_csv(const TempDir& d) {
-  const auto file = d.path / "ad.csv";
-  std::ofstream f(file);
-  f << "time_s";
-  for (int c = 0; c < 16; ++c) f << ",ad" << c << "_V";
-  f << "\n";
-  for (int r = 0; r < 3; ++r) {
-    f << r;
-    for (int c = 0; c < 16; ++c) f << "," << (c / 4.0 - 2.0 + r);
-    f << "\n";
-  }
-  return file;
+  return test::write_ad_csv(d.path / "ad.csv", 3, [](int r, int c) { return c / 4.0 - 2.0 + r; });
 }
 
 TEST(AdReplay, DrivesTheSimulatedInputsInterpolatedAndHeld) {
-  TempDir d;
+  TempDir d("ad_replay");
   AdReplay replay(write_csv(d));
   SimCabCards cards;
   replay.apply(0.5, cards);
@@ -54,7 +40,7 @@ TEST(AdReplay, DrivesTheSimulatedInputsInterpolatedAndHeld) {
 }
 
 TEST(AdReplay, ThroughTheFullScanToEngineeringValues) {
-  TempDir d;
+  TempDir d("ad_replay");
   AdReplay replay(write_csv(d));
   const CabDefinition def = load_cab_file(default_cab_file());
   auto cards = open_sim_cards(def);
@@ -73,7 +59,7 @@ TEST(AdReplay, ThroughTheFullScanToEngineeringValues) {
 }
 
 TEST(AdReplay, AMissingColumnIsBadInput) {
-  TempDir d;
+  TempDir d("ad_replay");
   const auto file = d.path / "short.csv";
   std::ofstream(file) << "time_s,ad0_V,ad1_V\n0,1,2\n";
   try {

@@ -2,7 +2,6 @@
 // `pheagle cab calibrate` answered from a pipe with the simulated inputs
 // replayed from a CSV.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -10,6 +9,7 @@
 
 #include "cab/cab_calibration.h"
 #include "cab/cab_file.h"
+#include "cab/cab_test_files.h"
 #include "support/run_pheagle.h"
 
 namespace pheagle::cab {
@@ -57,22 +57,13 @@ TEST(WithCalibration, RewritesOnlyThatChannelAndKeepsComments) {
 }
 
 TEST(CabCalibrateCli, PromptsReadTheControlsAndWriteTheFile) {
-  const auto dir = std::filesystem::temp_directory_path() / ("pheagle_cab_cal_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const test::TempDir tmp("cab_cal");
+  const auto& dir = tmp.path;
   // Rows 0-2: pitch (channel 2) centre, forward, back; rows 3-5: roll
   // (channel 7), wired reversed: its right end reads the lower voltage.
-  std::ofstream csv(dir / "hands.csv");
-  csv << "time_s";
-  for (int c = 0; c < 16; ++c) csv << ",ad" << c << "_V";
-  csv << "\n";
   const double ch2[] = {0.3, -4.2, 4.6, 0.3, 0.3, 0.3};
   const double ch7[] = {0.0, 0.0, 0.0, 0.1, 4.8, -4.9};
-  for (int r = 0; r < 6; ++r) {
-    csv << r;
-    for (int c = 0; c < 16; ++c) csv << "," << (c == 2 ? ch2[r] : c == 7 ? ch7[r] : 0.0);
-    csv << "\n";
-  }
-  csv.close();
+  test::write_ad_csv(dir / "hands.csv", 6, [&](int r, int c) { return c == 2 ? ch2[r] : c == 7 ? ch7[r] : 0.0; });
   const auto out = dir / "calibrated.toml";
   std::ofstream(dir / "enter.txt") << "\n\n\n\n\n\n";
   const auto r = pheagle::testing::run_pheagle("cab calibrate --channels 2 7 --dead-band 0.03 --sim-replay " +
@@ -99,7 +90,6 @@ TEST(CabCalibrateCli, PromptsReadTheControlsAndWriteTheFile) {
   text << std::ifstream(out).rdbuf();
   EXPECT_NE(text.str().find("# The PhEagle II cab as Cal Poly built it in 1999"), std::string::npos);
   EXPECT_EQ(cab.da_channels.size(), 29u);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

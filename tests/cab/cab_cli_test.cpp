@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cab/cab_file.h"
+#include "cab/cab_test_files.h"
 #include "cab/monotonic_clock.h"
 #include "cab/node_link.h"
 #include "cab/udp_endpoint.h"
@@ -56,15 +57,14 @@ TEST(CabCli, CheckWithADeadDaCardExitsOne) {
 }
 
 TEST(CabCli, BadCabFileIsBadInputWithItsPlace) {
-  const auto dir = std::filesystem::temp_directory_path() / ("pheagle_cab_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const test::TempDir tmp("cab_cli");
+  const auto& dir = tmp.path;
   const auto file = dir / "bad.toml";
   std::ofstream(file) << "name = \"x\"\n[cards.ad]\nbase = 0x500\n";
   const auto r = run_pheagle("cab check --cab " + file.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("bad.toml:3:"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("0x000-0x3ff"), std::string::npos) << r.output;
-  std::filesystem::remove_all(dir);
 }
 
 TEST(CabCli, PortBackendRefusalIsAClearError) {
