@@ -130,6 +130,10 @@ TEST(CabFileErrors, RangeWithMinEqualMax) {
   EXPECT_CAB_ERROR(kCards + kDa0 + "range = [3.0, 3.0]\n", 15, "min != max", "3.0, 3.0");
   EXPECT_CAB_ERROR(kCards + kAd0 + "range = [1.0, 1.0]\n", 13, "min != max");
   EXPECT_CAB_ERROR(kCards + kDa0 + "range = [1.0]\n", 15, "two numbers [min, max]");
+  // Config refuses nan and inf everywhere.
+  EXPECT_CAB_ERROR(kCards + kDa0 + "range = [0.0, nan]\n", 15, "a finite number");
+  EXPECT_CAB_ERROR(kCards + kDa0 + "rest = inf\n", 15, "a finite number");
+  EXPECT_CAB_ERROR(kCards + kAd0 + "smoothing_cutoff_Hz = nan\n", 13, "a finite number");
 }
 
 TEST(CabFileErrors, ChannelBeyondTheCard) {
