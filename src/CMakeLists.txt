@@ -8,6 +8,7 @@
 #   analysis  modes, fits, plots (-> sim, fdm)
 #   app       scenarios, flights, the block registry (-> all of the above)
 #   net       wire formats, geodesy, UDP (-> sim)
+#   cab       the cab's cards, channels, cab file, I/O node (-> sim, sources)
 #   render    GL contexts, scene, views (-> sim)
 #   hud       symbology (-> render)
 #   view      frames: scene + HUD composed, off-screen runs (-> render, hud)
@@ -58,9 +59,17 @@ pheagle_layer(pheagle_net net)
 target_link_libraries(pheagle_net PUBLIC pheagle_sim Eigen3::Eigen fmt::fmt Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 
+# The cab's cards (register drivers, sim/port/comedi backends), the cab
+# file, the channel math and the I/O node transport (asio UDP).
+pheagle_layer(pheagle_cab cab)
+pkg_check_modules(COMEDILIB REQUIRED IMPORTED_TARGET comedilib)
+target_link_libraries(pheagle_cab PUBLIC pheagle_sim pheagle_sources PRIVATE PkgConfig::COMEDILIB)
+# asio is header-only (libasio-dev), used without Boost.
+target_compile_definitions(pheagle_cab PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
+
 # Everything without a GL or window dependency, for tests and benchmarks.
 add_library(pheagle_core INTERFACE)
-target_link_libraries(pheagle_core INTERFACE pheagle_app)
+target_link_libraries(pheagle_core INTERFACE pheagle_app pheagle_cab)
 
 # GL context backends, scene, HUD, frames, instructor UI.
 include(${PROJECT_SOURCE_DIR}/cmake/render_deps.cmake OPTIONAL)
