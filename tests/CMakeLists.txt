@@ -29,6 +29,7 @@ endfunction()
 
 pheagle_area_tests(sim)
 pheagle_area_tests(fdm)
+pheagle_area_tests(weather)
 pheagle_area_tests(control)
 pheagle_area_tests(sources)
 pheagle_area_tests(io)
