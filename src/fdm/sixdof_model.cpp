@@ -56,8 +56,13 @@ void sixdof_derivatives(const SixDofModel& m, const double* xp, const SixDofInpu
   const Eigen::Vector3d vel = x.segment<3>(rb::kU);
   const Eigen::Vector3d omega = x.segment<3>(rb::kP);
   const Quaternion4 quat = x.segment<4>(rb::kQ0);
-  const double u = vel[0], v = vel[1], w = vel[2];
-  const double p = omega[0], q = omega[1], r = omega[2];
+  const Eigen::Matrix3d cbn = body_from_ned(quat);
+  // Air-relative velocity and rates (identical to the inertial ones in still air).
+  const Eigen::Vector3d wind_body = cbn * in.wind_ned_fps;
+  const Eigen::Vector3d vel_air = vel - wind_body;
+  const Eigen::Vector3d omega_air = omega - in.gust_rate_body_radps;
+  const double u = vel_air[0], v = vel_air[1], w = vel_air[2];
+  const double p = omega_air[0], q = omega_air[1], r = omega_air[2];
 
   // ---- air data ----
   const double vxz2 = u * u + w * w;
@@ -78,20 +83,26 @@ void sixdof_derivatives(const SixDofModel& m, const double* xp, const SixDofInpu
   const double de = in.elevator_rad, da = in.aileron_rad, dr = in.rudder_rad;
 
   // ---- aerodynamics without the alphadot terms ----
-  const double lift0 = qs * (s.cl1 + s.clu * uhat + s.cla_per_rad * alpha + s.clde_per_rad * de) +
-                       ks * half_c * s.clq_hat * q;
-  const double drag = qs * (s.cd1 + s.cdu * uhat + s.cda_per_rad * alpha + s.cdde_per_rad * de);
+  // Past the stall joint only; exactly 0 otherwise, so x + st.c is x.
+  const StallIncrements st = stall_increments(m.stall, alpha);
+  const double lift0 =
+      qs * (s.cl1 + s.clu * uhat + s.cla_per_rad * alpha + s.clde_per_rad * de + st.cl) +
+      ks * half_c * s.clq_hat * q;
+  const double drag =
+      qs * (s.cd1 + s.cdu * uhat + s.cda_per_rad * alpha + s.cdde_per_rad * de + st.cd);
   const double side = qs * (s.cybeta_per_rad * beta + s.cyda_per_rad * da + s.cydr_per_rad * dr) +
                       ks * half_b * (s.cyp_hat * p + s.cyr_hat * r);
   const double roll = qs * s.span_ft *
-                          (s.clbeta_per_rad * beta + s.clda_per_rad * da + s.cldr_per_rad * dr) +
+                          (s.clbeta_per_rad * beta + s.clda_per_rad * da + s.cldr_per_rad * dr +
+                           st.roll) +
                       ks * s.span_ft * half_b * (s.clp_hat * p + s.clr_hat * r);
   const double yaw = qs * s.span_ft *
                          (s.cnbeta_per_rad * beta + s.cnda_per_rad * da + s.cndr_per_rad * dr) +
                      ks * s.span_ft * half_b * (s.cnp_hat * p + s.cnr_hat * r);
   const double qs1c = m.qbar_trim_psf * s.wing_area_ft2 * s.chord_ft;
   const double pitch0 =
-      qs * s.chord_ft * (s.cm1 + s.cmu * uhat + s.cma_per_rad * alpha + s.cmde_per_rad * de) +
+      qs * s.chord_ft *
+          (s.cm1 + s.cmu * uhat + s.cma_per_rad * alpha + s.cmde_per_rad * de + st.cm) +
       ks * s.chord_ft * half_c * s.cmq_hat * q +
       qs1c * (s.cmt1 + s.cmtu * uhat + s.cmta_per_rad * alpha);
 
@@ -105,7 +116,6 @@ void sixdof_derivatives(const SixDofModel& m, const double* xp, const SixDofInpu
   Eigen::Vector3d f_other = in.force_body_lbf;
   f_other[0] += thrust;
 
-  const Eigen::Matrix3d cbn = body_from_ned(quat);
   const Eigen::Vector3d gravity = cbn.col(2) * m.g_fps2;  // C_bn (0, 0, g)
   const double inv_m = 1.0 / m.mass_slug;
   Eigen::Vector3d vdot = (f_aero + f_other) * inv_m + gravity - omega.cross(vel);
@@ -113,7 +123,9 @@ void sixdof_derivatives(const SixDofModel& m, const double* xp, const SixDofInpu
   // ---- alphadot, solved with the lift that depends on it ----
   double alphadot = 0;
   if (vxz > kMinAlphaSpeed_fps) {
-    const double adot0 = (u * vdot[2] - w * vdot[0]) / vxz2;
+    // The air-relative acceleration: a steady wind turns in body axes as the body rotates.
+    const Eigen::Vector3d vdot_air = vdot + omega.cross(wind_body);
+    const double adot0 = (u * vdot_air[2] - w * vdot_air[0]) / vxz2;
     const double l1 = ks * half_c * s.cladot_hat;  // lift per alphadot, lbf s
     double factor = 1.0 + l1 * inv_m / vxz;
     if (factor < kMinAlphadotFactor) factor = kMinAlphadotFactor;

@@ -6,7 +6,14 @@
 // the block, trim, linearization and benchmarks share one formulation.
 // The state layout is rigid_body.h's (13 numbers, quaternion attitude).
 //
-// Air data (no wind: air-relative = inertial velocity):
+// Wind: the air moves at wind_ned_fps (NED) and rotates at
+// gust_rate_body_radps (p_g, q_g, r_g, the air's rotation, e.g. from
+// fdm/weather/turbulence_generator.h). The aerodynamics see the airplane
+// relative to the air:
+//   (u, v, w) = v_body - C_bn wind_ned,   (p, q, r)_aero = omega_body - gust_rate
+// while the rigid-body equations below use the inertial v_body and omega.
+// Both default to zero (still air), where every result is what it was.
+// Air data (of the air-relative (u, v, w)):
 //   V = |(u, v, w)|,  alpha = atan2(w, u),  beta = atan2(v, sqrt(u²+w²))
 //   (= asin(v/V); both 0 at V = 0), qbar = rho V²/2, u-hat = (V - U1)/U1.
 // Alpha is measured from the SAD trim (CL1 at alpha = 0; u = U1, w = 0 there).
@@ -17,6 +24,7 @@
 //   Cl = Clbeta b + Clp p^ + Clr r^ + CldA dA + CldR dR
 //   Cm = Cm1 + Cmu u^ + Cma a + Cmadot adot^ + Cmq q^ + CmdE dE
 //   Cn = Cnbeta b + Cnp p^ + Cnr r^ + CndA dA + CndR dR
+// Past the stall table's joint angle, + dCL, + dCD, + dCm, + dCl (stall_aero.h).
 // Rate terms are formed as (rho V S / 2)(b/2) Clp p etc., never dividing by
 // V, so every force stays finite as V -> 0.
 // Forces: lift L = CL qbar S, drag D = CD qbar S, side force Y = CY qbar S in
@@ -36,7 +44,9 @@
 //   omegadot = I⁻¹ (M - omega x I omega),  I = [Ixx 0 -Ixz; 0 Iyy 0; -Ixz 0 Izz]
 //   posdot_ned = C_bnᵀ v,  quatdot as in rigid_body.h
 // alphadot: lift and pitching moment depend on alphadot, and alphadot =
-// (u wdot - w udot)/(u² + w²) depends on the lift through wdot and udot. The
+// (u wdot - w udot)/(u² + w²) depends on the lift through wdot and udot
+// (air-relative: d/dt (C_bn wind) = -omega x C_bn wind for a steady wind;
+// the wind's own rate of change is not an input and is taken as zero). The
 // lift's alphadot part L1 adot (L1 = rho V S c CLadot / 4) adds L1 adot (sa, 0,
 // -ca)/m to vdot, so adot = adot0 / (1 + L1 / (m sqrt(u²+w²))) exactly, with
 // adot0 the value without it: solved algebraically, no finite difference.
@@ -49,6 +59,7 @@
 
 #include "fdm/rigid_body.h"
 #include "fdm/sad_file.h"
+#include "fdm/stall_aero.h"
 
 namespace pheagle {
 
@@ -62,6 +73,10 @@ struct SixDofModel {
   double thrust_trim_lbf = 0;   // CD1 qbar1 S
   double throttle_thrust_lbf = 200;
   double throttle_trim = 1;
+  // The optional stall table (fdm/stall_aero.h): its increments dCL, dCD,
+  // dCm add to the static coefficients above and dCl (roll-off) to the
+  // rolling moment; disabled (the default) they are all exactly 0.
+  StallAero stall;
 
   // Compiles the SAD (already validated by parse_sad) into the constants
   // the derivative function uses.
@@ -77,6 +92,8 @@ struct SixDofInputs {
   double density_slugft3 = 0;
   Eigen::Vector3d force_body_lbf = Eigen::Vector3d::Zero();      // external, body axes
   Eigen::Vector3d moment_body_ftlbf = Eigen::Vector3d::Zero();   // external, about the cg
+  Eigen::Vector3d wind_ned_fps = Eigen::Vector3d::Zero();        // air mass velocity, NED
+  Eigen::Vector3d gust_rate_body_radps = Eigen::Vector3d::Zero(); // air's rotation, body axes
 };
 
 // Everything the derivative computes on the way that a caller may want.
