@@ -16,7 +16,9 @@
 // length or gain by 10% fails it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdio>
 #include <string>
 
 #include "turbulence_test_support.h"
@@ -33,11 +35,14 @@ constexpr const char* kNames[6] = {"u_g", "v_g", "w_g", "p_g", "q_g", "r_g"};
 void expect_within_tolerance(const SpectrumComparison& cmp) {
   ASSERT_GE(cmp.band_centre_radps.size(), 15u);
   for (std::size_t c = 0; c < 6; ++c) {
+    double worst = 0;  // in units of the band's tolerance
     for (std::size_t b = 0; b < cmp.band_centre_radps.size(); ++b) {
       const double tol = 4 * cmp.standard_error[b] + 0.02;
       EXPECT_NEAR(cmp.ratio[c][b], 1.0, tol)
           << kNames[c] << " at " << cmp.band_centre_radps[b] << " rad/s";
+      worst = std::max(worst, std::abs(cmp.ratio[c][b] - 1.0) / tol);
     }
+    std::printf("%s: worst band deviation %.2f of its tolerance\n", kNames[c], worst);
   }
 }
 
@@ -52,27 +57,26 @@ TEST(TurbulenceSpectrum, DrydenFiltersAreTheAnalyticSpectraExactly) {
   }
 }
 
-TEST(TurbulenceSpectrum, DrydenGeneratedSpectraMatchTheStandardOverTwoDecades) {
-  const TurbulenceScales s =
-      turbulence_scales(TurbulenceForm::kDryden, TurbulenceSeverity::kModerate, kAlt_ft);
-  const TurbulenceFilters f = turbulence_filters(TurbulenceForm::kDryden, s, kAirspeed_fps, kSpan_ft);
+// Generated (Welch, 16 seeds x 8000 s, 400 s windows) against `phi`, 0.1 .. 10 rad/s.
+void expect_generated_spectra_match(TurbulenceForm form, bool against_filters) {
+  const TurbulenceScales s = turbulence_scales(form, TurbulenceSeverity::kModerate, kAlt_ft);
+  const TurbulenceFilters f = turbulence_filters(form, s, kAirspeed_fps, kSpan_ft);
   const TurbulenceModel m = make_turbulence_model(f, kDt_s);
   const auto phi = [&](double w) {
-    return turbulence_spectra(TurbulenceForm::kDryden, s, kAirspeed_fps, kSpan_ft, w);
+    return against_filters ? filter_spectra(f, w)
+                           : turbulence_spectra(form, s, kAirspeed_fps, kSpan_ft, w);
   };
   expect_within_tolerance(compare_spectra(m, phi, 16, 160000, 400.0, 0.1, 10.0, 21));
+}
+
+TEST(TurbulenceSpectrum, DrydenGeneratedSpectraMatchTheStandardOverTwoDecades) {
+  expect_generated_spectra_match(TurbulenceForm::kDryden, false);
 }
 
 // The generator reproduces its (approximate) von Karman filters to the same
 // tolerance as the Dryden ones ...
 TEST(TurbulenceSpectrum, VonKarmanGeneratedSpectraMatchTheirFilters) {
-  const TurbulenceScales s =
-      turbulence_scales(TurbulenceForm::kVonKarman, TurbulenceSeverity::kModerate, kAlt_ft);
-  const TurbulenceFilters f =
-      turbulence_filters(TurbulenceForm::kVonKarman, s, kAirspeed_fps, kSpan_ft);
-  const TurbulenceModel m = make_turbulence_model(f, kDt_s);
-  const auto phi = [&](double w) { return filter_spectra(f, w); };
-  expect_within_tolerance(compare_spectra(m, phi, 16, 160000, 400.0, 0.1, 10.0, 21));
+  expect_generated_spectra_match(TurbulenceForm::kVonKarman, true);
 }
 
 // ... and those filters follow the exact von Karman spectrum (its 5/3 power

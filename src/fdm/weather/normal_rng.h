@@ -1,35 +1,26 @@
 #pragma once
-// Seeded, repeatable Gaussian white noise whose whole state is a few plain
-// numbers, so a snapshot of a run carries it and a replay draws the same
+// Seeded, repeatable Gaussian white noise whose whole state is four 64-bit
+// words, so a snapshot of a run carries it and a replay draws the same
 // turbulence.
 //
 // Uniform bits: xoshiro256** (Blackman and Vigna, "Scrambled linear
 // pseudorandom number generators", ACM TOMS 2021), seeded by SplitMix64 from
-// one 64-bit seed (the seeding the authors recommend). Normals: Box-Muller,
-// one pair per two uniforms; the second of the pair is kept for the next call.
-#include <cmath>
+// one 64-bit seed (the seeding the authors recommend). Normals: the
+// ziggurat method (Marsaglia and Tsang, J. Stat. Software 5(8), 2000) in
+// Doornik's form ("An improved ziggurat method to generate normal random
+// samples", 2005): 128 layers, one 64-bit draw per normal in 98.8% of calls
+// (no log or trig there), the rare wedge and tail cases by rejection. It is
+// what keeps turbulence within the issue's 1.2x step cost (Box-Muller's
+// log, sqrt, sin and cos per pair cost more than the 6-DOF's RK4 step).
 #include <cstdint>
 
 namespace pheagle::weather {
 
 struct NormalRngState {
   std::uint64_t s[4] = {0, 0, 0, 0};
-  double spare = 0;        // the second normal of the last Box-Muller pair
-  bool has_spare = false;
 };
 
-inline std::uint64_t splitmix64_next(std::uint64_t& x) {
-  std::uint64_t z = (x += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-inline NormalRngState seed_normal_rng(std::uint64_t seed) {
-  NormalRngState r;
-  for (auto& word : r.s) word = splitmix64_next(seed);
-  return r;
-}
+NormalRngState seed_normal_rng(std::uint64_t seed);
 
 inline std::uint64_t next_u64(NormalRngState& r) {
   const auto rotl = [](std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); };
@@ -45,23 +36,12 @@ inline std::uint64_t next_u64(NormalRngState& r) {
 }
 
 // Uniform in the open interval (0, 1): 53 random bits, offset by half a unit
-// so log() in Box-Muller never sees 0.
+// so a log() never sees 0.
 inline double next_uniform_open(NormalRngState& r) {
   return (static_cast<double>(next_u64(r) >> 11) + 0.5) * 0x1.0p-53;
 }
 
-// Standard normal (mean 0, variance 1).
-inline double next_normal(NormalRngState& r) {
-  if (r.has_spare) {
-    r.has_spare = false;
-    return r.spare;
-  }
-  constexpr double kTwoPi = 6.283185307179586476925;
-  const double radius = std::sqrt(-2.0 * std::log(next_uniform_open(r)));
-  const double angle = kTwoPi * next_uniform_open(r);
-  r.spare = radius * std::sin(angle);
-  r.has_spare = true;
-  return radius * std::cos(angle);
-}
+// Standard normal (mean 0, variance 1). No allocation, no throw.
+double next_normal(NormalRngState& r);
 
 }  // namespace pheagle::weather
