@@ -82,40 +82,42 @@ Crossover measured_crossover(const CrossoverPilotParams& p, double k_plant, doub
   return {0, 0};
 }
 
-// The crossover model itself: plant K/s, no equalization, 0.1 s delay, 0.1 s
-// neuromuscular lag. By hand: K_p K = 4 = omega_c sqrt(1 + 0.01 omega_c^2)
-// gives omega_c = 3.746 rad/s, phase margin 90 - 21.46 - 20.53 = 48.0 deg.
+CrossoverPilotParams pilot(double gain, double lead_s, double lag_s, double delay_s,
+                           double neuromuscular_s) {
+  CrossoverPilotParams p;
+  p.gain = gain;
+  p.lead_s = lead_s;
+  p.lag_s = lag_s;
+  p.delay_s = delay_s;
+  p.neuromuscular_s = neuromuscular_s;
+  return p;
+}
+
 // Tolerances: 1% and 1 deg; the discrete loop (dt 1 ms) adds about
 // omega_c dt = 0.2 deg of phase, the interpolation between sines 0.1%.
-TEST(CrossoverPilot, ClosedAroundKOverSMeetsTheCrossoverPrediction) {
-  CrossoverPilotParams p;
-  p.gain = 2.0;
-  p.lead_s = p.lag_s = 0.0;
-  p.delay_s = 0.1;
-  p.neuromuscular_s = 0.1;
-  const double k_plant = 2.0;
-  const Crossover predicted = analytic_crossover(p, k_plant);
-  EXPECT_NEAR(predicted.omega_radps, 3.746, 0.001);
-  EXPECT_NEAR(predicted.phase_margin_deg, 48.0, 0.05);
+void expect_measured_crossover_is(const Crossover& predicted, const CrossoverPilotParams& p,
+                                  double k_plant) {
   const Crossover measured = measured_crossover(p, k_plant, 0.001);
   EXPECT_NEAR(measured.omega_radps, predicted.omega_radps, 0.01 * predicted.omega_radps);
   EXPECT_NEAR(measured.phase_margin_deg, predicted.phase_margin_deg, 1.0);
 }
 
+// The crossover model itself: plant K/s, no equalization, 0.1 s delay, 0.1 s
+// neuromuscular lag. By hand: K_p K = 4 = omega_c sqrt(1 + 0.01 omega_c^2)
+// gives omega_c = 3.746 rad/s, phase margin 90 - 21.46 - 20.53 = 48.0 deg.
+TEST(CrossoverPilot, ClosedAroundKOverSMeetsTheCrossoverPrediction) {
+  const CrossoverPilotParams p = pilot(2.0, 0.0, 0.0, 0.1, 0.1);
+  const Crossover predicted = analytic_crossover(p, 2.0);
+  EXPECT_NEAR(predicted.omega_radps, 3.746, 0.001);
+  EXPECT_NEAR(predicted.phase_margin_deg, 48.0, 0.05);
+  expect_measured_crossover_is(predicted, p, 2.0);
+}
+
 // With lead and lag (a pilot equalizing) and more delay: the same measure
 // against the analytic loop with its lead-lag.
 TEST(CrossoverPilot, LeadLagAndLongerDelayAlsoMatchTheAnalyticLoop) {
-  CrossoverPilotParams p;
-  p.gain = 1.5;
-  p.lead_s = 0.4;
-  p.lag_s = 0.1;
-  p.delay_s = 0.25;
-  p.neuromuscular_s = 0.08;
-  const double k_plant = 1.5;
-  const Crossover predicted = analytic_crossover(p, k_plant);
-  const Crossover measured = measured_crossover(p, k_plant, 0.001);
-  EXPECT_NEAR(measured.omega_radps, predicted.omega_radps, 0.01 * predicted.omega_radps);
-  EXPECT_NEAR(measured.phase_margin_deg, predicted.phase_margin_deg, 1.0);
+  const CrossoverPilotParams p = pilot(1.5, 0.4, 0.1, 0.25, 0.08);
+  expect_measured_crossover_is(analytic_crossover(p, 1.5), p, 1.5);
 }
 
 TEST(CrossoverPilot, DelayIsExactForWholeAndFractionalSamples) {
