@@ -10,7 +10,7 @@ namespace pheagle::weather {
 
 namespace {
 
-// MIL-F-8785C Fig. 10, probability of exceedance of the turbulence
+// MIL-F-8785C, probability of exceedance of the turbulence
 // intensity against altitude (the rows used: 1e-2, 1e-3, 1e-5).
 constexpr std::array<double, 12> kPoeAlt_ft = {500,   1750,  3750,  7500,  15000, 25000,
                                                 35000, 45000, 55000, 65000, 75000, 80000};

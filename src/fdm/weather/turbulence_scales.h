@@ -9,15 +9,14 @@
 //   curves start there), from the wind speed at 20 ft W20:
 //     L_w = h,  L_u = L_v = h / (0.177 + 0.000823 h)^1.2
 //     sigma_w = 0.1 W20,  sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4
-//     W20 by severity: light 15 kt, moderate 30 kt, severe 45 kt (Fig. 11).
+//     W20 by severity: light 15 kt, moderate 30 kt, severe 45 kt.
 //   Medium/high altitude, h > 2000 ft:
 //     L_u = L_v = L_w = 1750 ft (Dryden) or 2500 ft (von Karman)
-//     sigma_u = sigma_v = sigma_w from the probability-of-exceedance curves
-//     (Fig. 10): light 1e-2, moderate 1e-3, severe 1e-5, linear in altitude
-//     between the tabulated points, the last point held above 80 000 ft.
+//     sigma_u = sigma_v = sigma_w from the probability-of-exceedance curves:
+//     light 1e-2, moderate 1e-3, severe 1e-5, linear in altitude between
+//     the tabulated points, the last point held above 80 000 ft.
 //   1000 ft .. 2000 ft: each sigma and L linear in h between its low-altitude
 //   value at 1000 ft and its medium-altitude value at 2000 ft.
-#include <string>
 
 namespace pheagle::weather {
 
@@ -29,7 +28,7 @@ struct TurbulenceScales {
   double lu_ft = 0, lv_ft = 0, lw_ft = 0;
 };
 
-// W20 of a severity (MIL-F-8785C Fig. 11), ft/s.
+// W20 of a severity (MIL-F-8785C 3.7.2.3), ft/s.
 double wind_at_20ft_fps(TurbulenceSeverity severity);
 
 // The scales for any altitude (the blending above).
