@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "fdm/stall_aero.h"
 #include "navion_fixture.h"
 #include "sim/units.h"
+#include "support/allocation_counter.h"
 
 namespace pheagle::weather::test {
 namespace {
@@ -44,6 +46,27 @@ TEST(StallRecovery, APullStallsTheNavionAndReleasingRecoversIt) {
   EXPECT_GT(stalled.max_alpha_rad, m.stall.stall_alpha_rad);   // it stalls
   EXPECT_LT(stalled.min_phi_rad, -5.0 * kRadPerDeg);            // and drops the left wing
   EXPECT_LT(stalled.final_alpha_rad, 5.0 * kRadPerDeg);         // and recovers
+}
+
+// The per-step path with everything on (stall table past its joint, wind,
+// gust rates) allocates nothing.
+TEST(StallRecovery, TheDerivativeWithStallAndWindAllocatesNothing) {
+  SixDofModel m = SixDofModel::from_sad(navion_sad());
+  m.stall = load_stall_file(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft" / "navion_stall.toml",
+                            navion_sad());
+  RigidBodyState x = sad_trim_state(navion_sad());
+  x[rb::kW] = 0.3 * x[rb::kU];  // alpha 17 deg: stalled
+  SixDofInputs in = navion_trim_inputs();
+  in.wind_ned_fps = Eigen::Vector3d(5, -10, 1);
+  in.gust_rate_body_radps = Eigen::Vector3d(0.01, 0.02, -0.01);
+  double sink = 0;
+  pheagle::testing::AllocationCounter counter;
+  for (int k = 0; k < 100; ++k) {
+    SixDofAux aux;
+    sink += sixdof_derivatives(m, x, in, &aux)[rb::kQ] + aux.alpha_rad;
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_TRUE(std::isfinite(sink));
 }
 
 }  // namespace
