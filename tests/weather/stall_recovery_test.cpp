@@ -16,6 +16,13 @@
 namespace pheagle::weather::test {
 namespace {
 
+SixDofModel navion_with_stall() {
+  SixDofModel m = SixDofModel::from_sad(navion_sad());
+  m.stall = load_stall_file(
+      std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft" / "navion_stall.toml", navion_sad());
+  return m;
+}
+
 struct Flight {
   double max_alpha_rad = 0, min_phi_rad = 0, final_alpha_rad = 0;
 };
@@ -39,9 +46,7 @@ Flight pull_and_release(const SixDofModel& m) {
 }
 
 TEST(StallRecovery, APullStallsTheNavionAndReleasingRecoversIt) {
-  SixDofModel m = SixDofModel::from_sad(navion_sad());
-  m.stall = load_stall_file(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft" / "navion_stall.toml",
-                            navion_sad());
+  const SixDofModel m = navion_with_stall();
   const Flight stalled = pull_and_release(m);
   EXPECT_GT(stalled.max_alpha_rad, m.stall.stall_alpha_rad);   // it stalls
   EXPECT_LT(stalled.min_phi_rad, -5.0 * kRadPerDeg);            // and drops the left wing
@@ -51,9 +56,7 @@ TEST(StallRecovery, APullStallsTheNavionAndReleasingRecoversIt) {
 // The per-step path with everything on (stall table past its joint, wind,
 // gust rates) allocates nothing.
 TEST(StallRecovery, TheDerivativeWithStallAndWindAllocatesNothing) {
-  SixDofModel m = SixDofModel::from_sad(navion_sad());
-  m.stall = load_stall_file(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft" / "navion_stall.toml",
-                            navion_sad());
+  const SixDofModel m = navion_with_stall();
   RigidBodyState x = sad_trim_state(navion_sad());
   x[rb::kW] = 0.3 * x[rb::kU];  // alpha 17 deg: stalled
   SixDofInputs in = navion_trim_inputs();
