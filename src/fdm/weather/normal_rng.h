@@ -10,8 +10,9 @@
 // Doornik's form ("An improved ziggurat method to generate normal random
 // samples", 2005): 128 layers, one 64-bit draw per normal in 98.8% of calls
 // (no log or trig there), the rare wedge and tail cases by rejection. It is
-// what keeps turbulence within the issue's 1.2x step cost (Box-Muller's
-// log, sqrt, sin and cos per pair cost more than the 6-DOF's RK4 step).
+// what keeps turbulence within the issue's 1.2x step cost: with Box-Muller
+// (a log, sqrt, sin and cos per pair) a turbulence sample cost 197 ns, 38%
+// of the Navion's RK4 step; with the ziggurat 75 ns (docs/performance.md).
 #include <cstdint>
 
 namespace pheagle::weather {
