@@ -150,6 +150,7 @@ Spectra welch_spectra(const std::vector<double>& x, const std::vector<double>& y
   s.gyy.assign(nbins, 0.0);
   s.gxy.assign(nbins, {0.0, 0.0});
   std::vector<std::complex<double>> bx(nfft), by(nfft);
+  FftPlan fft(nfft);
   // The offsets (record means, or the trim values) are removed once for the whole
   // record, not per segment: per-segment means of a sweep differ between x and y
   // (y lags) and would bias the lowest frequencies, where a sweep is weakest.
@@ -180,8 +181,8 @@ Spectra welch_spectra(const std::vector<double>& x, const std::vector<double>& y
       bx[k] = w[k] * xs[start + k];
       by[k] = w[k] * ys[start + k];
     }
-    fft_inplace(bx);
-    fft_inplace(by);
+    fft.forward(bx);
+    fft.forward(by);
     for (std::size_t k = 0; k < nbins; ++k) {
       s.gxx[k] += std::norm(bx[k]);
       s.gyy[k] += std::norm(by[k]);
