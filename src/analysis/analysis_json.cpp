@@ -64,10 +64,11 @@ void to_json(nlohmann::json& j, const LowOrderTf& m) {
   j = {{"kind", to_string(m.kind)}, {"gain", num(m.gain)}, {"delay_s", num(m.delay_s)},
        {"numerator", nums(m.numerator())}, {"denominator", nums(m.denominator())}};
   if (m.kind == TfModelKind::FirstOrder) j["t_s"] = num(m.t_s);
-  if (m.kind == TfModelKind::SecondOrder) {
+  if (m.kind == TfModelKind::SecondOrder || m.kind == TfModelKind::SecondOrderZero) {
     j["wn_radps"] = num(m.wn_radps);
     j["zeta"] = num(m.zeta);
   }
+  if (m.kind == TfModelKind::SecondOrderZero) j["t_theta2_s"] = num(m.t_theta2_s);
 }
 
 void to_json(nlohmann::json& j, const FitResult& f) {

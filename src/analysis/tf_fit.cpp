@@ -38,13 +38,17 @@ std::vector<Point> select_points(const FrequencyResponse& r, const FitOptions& o
   return pts;
 }
 
-// Parameter vector <-> model. p = [log|K|, (log T | log wn, log zeta), (tau)].
+// Parameter vector <-> model.
+// p = [log|K|, (log T | log wn, log zeta | log T_theta2, log wn, log zeta), (tau)].
 struct Layout {
   TfModelKind kind;
   bool delay;
   double sign;
   int size() const {
-    const int base = kind == TfModelKind::Gain ? 1 : kind == TfModelKind::FirstOrder ? 2 : 3;
+    int base = 3;
+    if (kind == TfModelKind::Gain) base = 1;
+    if (kind == TfModelKind::FirstOrder) base = 2;
+    if (kind == TfModelKind::SecondOrderZero) base = 4;
     return base + (delay ? 1 : 0);
   }
   LowOrderTf model(const Eigen::VectorXd& p) const {
@@ -55,6 +59,11 @@ struct Layout {
     if (kind == TfModelKind::SecondOrder) {
       m.wn_radps = std::exp(p[1]);
       m.zeta = std::exp(p[2]);
+    }
+    if (kind == TfModelKind::SecondOrderZero) {
+      m.t_theta2_s = std::exp(p[1]);
+      m.wn_radps = std::exp(p[2]);
+      m.zeta = std::exp(p[3]);
     }
     if (delay) m.delay_s = std::max(0.0, p[size() - 1]);
     return m;
@@ -161,6 +170,7 @@ std::string_view to_string(TfModelKind kind) {
     case TfModelKind::Gain: return "gain";
     case TfModelKind::FirstOrder: return "first_order";
     case TfModelKind::SecondOrder: return "second_order";
+    case TfModelKind::SecondOrderZero: return "second_order_zero";
   }
   return "?";
 }
@@ -169,7 +179,11 @@ TfModelKind parse_tf_model_kind(std::string_view t) {
   if (t == "gain" || t == "0") return TfModelKind::Gain;
   if (t == "first" || t == "first_order" || t == "1") return TfModelKind::FirstOrder;
   if (t == "second" || t == "second_order" || t == "2") return TfModelKind::SecondOrder;
-  throw InputError(SourcePlace{}, "transfer-function model", "gain, first or second",
+  if (t == "second_zero" || t == "second_order_zero" || t == "pitch") {
+    return TfModelKind::SecondOrderZero;
+  }
+  throw InputError(SourcePlace{}, "transfer-function model",
+                   "gain, first, second or second_zero (K (s + 1/T_theta2) / (s^2 + 2 zeta wn s + wn^2))",
                    std::string(t));
 }
 
@@ -180,11 +194,15 @@ std::complex<double> LowOrderTf::eval(double w) const {
   if (kind == TfModelKind::SecondOrder) {
     h *= wn_radps * wn_radps / (s * s + 2.0 * zeta * wn_radps * s + wn_radps * wn_radps);
   }
+  if (kind == TfModelKind::SecondOrderZero) {
+    h *= (s + 1.0 / t_theta2_s) / (s * s + 2.0 * zeta * wn_radps * s + wn_radps * wn_radps);
+  }
   return h * std::exp(-s * delay_s);
 }
 
 std::vector<double> LowOrderTf::numerator() const {
   if (kind == TfModelKind::SecondOrder) return {gain * wn_radps * wn_radps};
+  if (kind == TfModelKind::SecondOrderZero) return {gain, gain / t_theta2_s};
   return {gain};
 }
 
@@ -192,7 +210,8 @@ std::vector<double> LowOrderTf::denominator() const {
   switch (kind) {
     case TfModelKind::Gain: return {1.0};
     case TfModelKind::FirstOrder: return {t_s, 1.0};
-    case TfModelKind::SecondOrder: return {1.0, 2.0 * zeta * wn_radps, wn_radps * wn_radps};
+    case TfModelKind::SecondOrder:
+    case TfModelKind::SecondOrderZero: return {1.0, 2.0 * zeta * wn_radps, wn_radps * wn_radps};
   }
   return {1.0};
 }
@@ -230,6 +249,26 @@ FitResult fit_transfer_function(const FrequencyResponse& response, const FitOpti
   } else if (o.kind == TfModelKind::FirstOrder) {
     const double t0 = 1.0 / phase_crossing(pts, layout.sign, -45.0);
     for (double f : {1.0, 0.3, 3.0}) push({std::log(t0 * f)});
+  } else if (o.kind == TfModelKind::SecondOrderZero) {
+    // The zero lifts the phase by up to 90 deg, so the -90 deg crossing no
+    // longer marks wn; a grid over the band's middle decade covers it, and
+    // K starts where the low-frequency gain K / (T_theta2 wn^2) matches.
+    const double wmid = std::sqrt(pts.front().w_radps * pts.back().w_radps);
+    for (double fw : {0.3, 1.0, 3.0}) {
+      for (double z : {0.3, 0.8}) {
+        for (double fzero : {0.2, 1.0}) {
+          const double wn0 = wmid * fw;
+          const double t2 = 1.0 / (wn0 * fzero);
+          Eigen::VectorXd p(layout.size());
+          p[0] = k0 + std::log(t2 * wn0 * wn0);
+          p[1] = std::log(t2);
+          p[2] = std::log(wn0);
+          p[3] = std::log(z);
+          if (layout.delay) p[4] = 0.0;
+          starts.push_back(p);
+        }
+      }
+    }
   } else {
     const double wn0 = phase_crossing(pts, layout.sign, -90.0);
     const double zeta0 = std::clamp(std::exp(k0) / (2.0 * magnitude_at(pts, wn0)), 0.05, 2.0);

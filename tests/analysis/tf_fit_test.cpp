@@ -115,6 +115,68 @@ TEST(TfFit, FirstOrderOnSyntheticResponse) {
   EXPECT_EQ(f.model.denominator(), (std::vector<double>{f.model.t_s, 1.0}));
 }
 
+// The pitch-rate LOES q/de = K (s + 1/T_theta2) e^{-tau s} / (s^2 + 2 zeta wn s + wn^2),
+// written here from its definition (not through LowOrderTf::eval), with
+// short-period numbers of a light aircraft: an inverted response (K < 0).
+std::complex<double> pitch_loes(double w, double k, double t_theta2, double zeta, double wn, double tau) {
+  const std::complex<double> s(0.0, w);
+  return k * (s + 1.0 / t_theta2) * std::exp(-tau * s) / (s * s + 2.0 * zeta * wn * s + wn * wn);
+}
+
+TEST(TfFit, SecondOrderWithZeroAndDelayRecoversEveryParameter) {
+  constexpr double kK = -12.5, kTTheta2 = 0.8, kZetaSp = 0.55, kWnSp = 3.6, kTau = 0.06;
+  FrequencyResponse r;
+  r.freq_radps = log_grid(0.3, 30.0, 80);
+  for (double w : r.freq_radps) {
+    r.h.push_back(pitch_loes(w, kK, kTTheta2, kZetaSp, kWnSp, kTau));
+    r.coherence.push_back(1.0);
+  }
+  FitOptions o;
+  o.kind = parse_tf_model_kind("second_zero");
+  o.fit_delay = true;
+  const FitResult f = fit_transfer_function(r, o);
+  EXPECT_EQ(f.model.kind, TfModelKind::SecondOrderZero);
+  EXPECT_NEAR(f.model.gain, kK, 1e-3 * std::abs(kK));
+  EXPECT_NEAR(f.model.t_theta2_s, kTTheta2, 1e-3 * kTTheta2);
+  EXPECT_NEAR(f.model.zeta, kZetaSp, 1e-3 * kZetaSp);
+  EXPECT_NEAR(f.model.wn_radps, kWnSp, 1e-3 * kWnSp);
+  EXPECT_NEAR(f.model.delay_s, kTau, 1e-4);
+  EXPECT_LT(f.cost, 1e-6);
+  // The polynomials a transfer_function block gets: K s + K / T_theta2 over the
+  // short-period characteristic polynomial.
+  const auto num = f.model.numerator();
+  const auto den = f.model.denominator();
+  ASSERT_EQ(num.size(), 2U);
+  ASSERT_EQ(den.size(), 3U);
+  EXPECT_NEAR(num[1] / num[0], 1.0 / kTTheta2, 1e-3);
+  EXPECT_NEAR(den[1], 2.0 * kZetaSp * kWnSp, 1e-3);
+  EXPECT_NEAR(den[2], kWnSp * kWnSp, 1e-2);
+}
+
+TEST(TfFit, SecondOrderWithZeroWithoutDelayFromAChirp) {
+  // Time domain: a 2nd-order plant with a zero is (s + a) G(s), i.e. a y + dy/dt
+  // of the pure 2nd-order response; simulated, estimated by Welch, then fitted.
+  auto u = test::thesis_chirp();
+  u.resize(u.size() + 250, 0.0);
+  const double a = 1.0 / 0.8;
+  const auto y2 = test::simulate_second_order(u, kDt, 1.0, c172_wn(), c172_zeta());
+  std::vector<double> q(y2.size());
+  for (std::size_t k = 0; k < q.size(); ++k) {
+    // Central difference: no phase lag, a gain error under 0.5 % below 8 rad/s.
+    const double dy = (k == 0 || k + 1 == q.size()) ? 0.0 : (y2[k + 1] - y2[k - 1]) / (2.0 * kDt);
+    q[k] = a * y2[k] + dy;
+  }
+  IdentifyOptions o;
+  o.fit.kind = TfModelKind::SecondOrderZero;
+  o.fit.w_max_radps = 8.0;
+  const Identification id = identify(u, q, kDt, o);
+  // gain 1 * wn^2 (simulate_second_order is K wn^2 / (...)), zero at -a.
+  EXPECT_NEAR(id.fit.model.wn_radps, kWn, 0.03 * kWn);
+  EXPECT_NEAR(id.fit.model.zeta, kZeta, 0.05 * kZeta);
+  EXPECT_NEAR(id.fit.model.t_theta2_s, 0.8, 0.05 * 0.8);
+  EXPECT_NEAR(id.fit.model.gain, kWn * kWn, 0.05 * kWn * kWn);
+}
+
 TEST(TfFit, CostFollowsTheCiferFormula) {
   // One point, gamma^2 = 1, the model 1 dB high and 10 deg late:
   // J = 20 * [1.58 (1 - e^-1)]^2 * (1 + 0.01745 * 100).
