@@ -52,6 +52,15 @@ SweepShape parse_sweep_shape(std::string_view text) {
   throw InputError(SourcePlace{}, "sweep shape", "linear or log", std::string(text));
 }
 
+std::optional<double> default_sweep_amplitude(std::string_view control, bool input_is_angle) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  if (control == "elevator") return 1.0 * kDeg;
+  if (control == "aileron" || control == "rudder") return 2.0 * kDeg;
+  if (control == "throttle") return 0.05;
+  if (input_is_angle) return 1.0 * kDeg;
+  return std::nullopt;
+}
+
 double sweep_frequency_radps(const SweepDefinition& s, double t) {
   if (s.shape == SweepShape::Linear) return s.w0_radps + (s.w1_radps - s.w0_radps) * t / s.duration_s;
   return s.w0_radps * std::pow(s.w1_radps / s.w0_radps, t / s.duration_s);

@@ -8,6 +8,7 @@
 //   logarithmic: w(t) = w0 (w1/w0)^(t/T),       phi(t) = w0 T / ln(w1/w0) ((w1/w0)^(t/T) - 1)
 //   u(t) = amplitude sin(phi(t))
 #include <cstddef>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -20,7 +21,7 @@ struct SweepDefinition {
   double w1_radps = 12.0;
   double duration_s = 60.0;
   double dt_s = 0.02;
-  double amplitude = 1.0;  // in the control's units (e.g. rad of elevator)
+  double amplitude = 1.0;  // in the control's internal unit (rad for surfaces; see default_sweep_amplitude)
   SweepShape shape = SweepShape::Linear;
   // Trim (zero input) recorded before and after the sweep itself. The sweep
   // starts at lead_in_s. A lead-out lets the response ring out inside the
@@ -37,6 +38,15 @@ struct SweepDefinition {
 };
 
 SweepShape parse_sweep_shape(std::string_view text);  // "linear" | "log"
+
+// What `pheagle sweep` flies when no --amplitude is given, in the control's
+// internal unit. A sweep identifies the small-perturbation model, so a surface
+// moves about a degree: 1 deg of elevator (pitch responds strongly: a Navion's
+// q peaks near 4 deg/s at the short period), 2 deg of aileron or rudder (their
+// rate responses per degree are weaker, and a cleaner coherence needs the
+// larger signal), 5 % of throttle. An [inputs] entry in an angle unit gets
+// 1 deg; any other free input has no sensible default (nullopt: ask for one).
+std::optional<double> default_sweep_amplitude(std::string_view control, bool input_is_angle);
 
 // Instantaneous frequency (t_s from the start of the sweep itself) and the
 // sampled signal u(k dt) including lead-in and lead-out.

@@ -22,6 +22,7 @@
 #include "analysis/analysis_json.h"
 #include "analysis/archangel.h"
 #include "analysis/channel_export.h"
+#include "analysis/fit_quality.h"
 #include "analysis/handling_qualities.h"
 #include "analysis/identification.h"
 #include "analysis/linearize_diagram.h"
@@ -35,6 +36,7 @@
 #include "fdm/sixdof_block.h"
 #include "sim/scenario.h"
 #include "sim/simulation.h"
+#include "sim/option_quantity.h"
 #include "sim/units.h"
 #include "sources/csv_series.h"
 
@@ -179,7 +181,7 @@ int run_linearize(const LinearizeCmd& a) {
         {"longitudinal_uwqt", &p.longitudinal_uwqt}, {"longitudinal_uatq", &p.longitudinal_uatq},
         {"lateral_bprp", &p.lateral_bprp}, {"lateral_bpppr", &p.lateral_bpppr}};
     for (const auto& [name, m] : numeric) text += format_linear_model(*m, std::string("6-DOF ") + name + ", numerical") + "\n";
-    text += format_derivatives(d) + "\n";
+    text += format_derivatives(d, t.phi_rad) + "\n";
     const LinearModel ana[] = {archangel_longitudinal_uwqt(d), archangel_longitudinal_uatq(d),
                                archangel_lateral_bprp(d), archangel_lateral_bpppr(d)};
     const char* ana_names[] = {"archangel_longitudinal_uwqt", "archangel_longitudinal_uatq",
@@ -315,7 +317,8 @@ int run_modes(const ModesCmd& a) {
 
 void write_identification(const fs::path& out, const std::string& title, const std::string& in_name,
                           const std::string& out_name, const std::vector<double>& u, const std::vector<double>& y,
-                          double dt, const Identification& id, const SweepDefinition* sweep) {
+                          double dt, const Identification& id, const IdentifyOptions& opt,
+                          const SweepDefinition* sweep) {
   fs::create_directories(out);
   export_channels(out / "channels", {{in_name, u}, {out_name, y}});
   const LowOrderTf& m = id.fit.model;
@@ -324,9 +327,15 @@ void write_identification(const fs::path& out, const std::string& title, const s
              id.fit.points, id.fit.band_lo_radps, id.fit.band_hi_radps);
   fmt::print("  gain K {:.6g}", m.gain);
   if (m.kind == TfModelKind::FirstOrder) fmt::print(", T {:.6g} s", m.t_s);
-  if (m.kind == TfModelKind::SecondOrder) fmt::print(", wn {:.6g} rad/s, zeta {:.6g}", m.wn_radps, m.zeta);
+  if (m.kind == TfModelKind::SecondOrderZero) fmt::print(", T_theta2 {:.6g} s", m.t_theta2_s);
+  if (m.kind == TfModelKind::SecondOrder || m.kind == TfModelKind::SecondOrderZero) {
+    fmt::print(", wn {:.6g} rad/s, zeta {:.6g}", m.wn_radps, m.zeta);
+  }
   if (m.delay_s > 0) fmt::print(", delay {:.4g} s", m.delay_s);
   fmt::print("\n");
+  for (const std::string& w : fit_quality_warnings(id, opt.fit, opt.w_lo_radps, opt.w_hi_radps)) {
+    spdlog::warn("{}", w);
+  }
   nlohmann::json j{{"input", in_name}, {"output", out_name}, {"dt_s", dt}, {"samples", u.size()},
                    {"response", id.response}, {"fit", id.fit}};
   if (sweep) j["sweep"] = *sweep;
@@ -353,12 +362,36 @@ void write_identification(const fs::path& out, const std::string& title, const s
   spdlog::info("wrote channels/, identify.json, bode.png, bode.svg, identified_model.toml to {}", out.string());
 }
 
+// Every number of the sweep is read with its unit ("1 deg", "2 Hz", "1 min");
+// a bare number is in the unit the option's help names.
 struct SweepCmd {
   ScenarioArgs s;
   std::string control = "elevator", output, out, fit = "second";
-  SweepDefinition sweep;
+  std::string w0 = "0.2 rad/s", w1 = "12 rad/s", duration = "60 s", dt = "0.02 s", amplitude,
+              lead_in = "0 s", lead_out = "5 s";
   bool fit_delay = false;
 };
+
+SweepDefinition sweep_definition(const SweepCmd& a, bool input_is_angle) {
+  SweepDefinition d;
+  d.w0_radps = parse_option_quantity(a.w0, "rad/s", "--w0");
+  d.w1_radps = parse_option_quantity(a.w1, "rad/s", "--w1");
+  d.duration_s = parse_option_quantity(a.duration, "s", "--duration");
+  d.dt_s = parse_option_quantity(a.dt, "s", "--dt");
+  d.lead_in_s = parse_option_quantity(a.lead_in, "s", "--lead-in");
+  d.lead_out_s = parse_option_quantity(a.lead_out, "s", "--lead-out");
+  const bool angle = input_is_angle || a.control == "elevator" || a.control == "aileron" || a.control == "rudder";
+  if (!a.amplitude.empty()) {
+    d.amplitude = parse_option_quantity(a.amplitude, angle ? "rad" : "1", "--amplitude");
+  } else if (const auto def = default_sweep_amplitude(a.control, input_is_angle)) {
+    d.amplitude = *def;
+  } else {
+    throw InputError(SourcePlace{"--amplitude", 0, 0}, "sweep amplitude of input '" + a.control + "'",
+                     "a value in the input's unit (a free input without an angle unit has no default)", "none");
+  }
+  d.validate();
+  return d;
+}
 
 // "q_radps" -> "aircraft.q_radps" when the diagram has an aircraft, else the
 // unique block with that output; "block.port" as written.
@@ -380,7 +413,6 @@ std::string resolve_output(const Diagram& d, const std::string& name, const std:
 }
 
 int run_sweep(const SweepCmd& a) {
-  a.sweep.validate();
   const Config file = Config::load_file(a.s.scenario);
   const bool has_aircraft = file.has("aircraft");
   const bool is_control = a.control == "elevator" || a.control == "aileron" || a.control == "rudder" || a.control == "throttle";
@@ -389,23 +421,26 @@ int run_sweep(const SweepCmd& a) {
     throw InputError(SourcePlace{"--control", 0, 0}, "swept control",
                      "a control (elevator aileron rudder throttle) or an [inputs] entry of " + a.s.scenario,
                      "'" + a.control + "'");
+  const bool input_is_angle =
+      old.has("unit") && convert_units(1.0, old.string("unit"), "rad").has_value();
+  const SweepDefinition sweep = sweep_definition(a, input_is_angle);
   // The chirp replaces the control's input; unit kept for free inputs.
   std::string chirp = fmt::format(
       "{{ type = \"chirp\", start_s = {:.17g}, duration_s = {:.17g}, w0_radps = {:.17g}, w1_radps = {:.17g}, "
       "amplitude = {:.17g}, sweep = \"{}\"",
-      a.sweep.lead_in_s, a.sweep.duration_s, a.sweep.w0_radps, a.sweep.w1_radps, a.sweep.amplitude,
-      a.sweep.shape == SweepShape::Linear ? "linear" : "log");
+      sweep.lead_in_s, sweep.duration_s, sweep.w0_radps, sweep.w1_radps, sweep.amplitude,
+      sweep.shape == SweepShape::Linear ? "linear" : "log");
   if (old.has("unit")) chirp += ", unit = \"" + old.string("unit") + "\"";
   chirp += " }";
   ScenarioArgs s = a.s;
   s.sets.push_back("inputs." + a.control + "=" + chirp);
   Scenario sc = load(s, wants_trim(a.s));
   const double dt = sc.dt_s;
-  const double ratio = a.sweep.dt_s / dt;
+  const double ratio = sweep.dt_s / dt;
   const long every = std::lround(ratio);
   if (every < 1 || std::abs(ratio - static_cast<double>(every)) > 1e-9)
     throw InputError(SourcePlace{"--dt", 0, 0}, "sweep sample interval",
-                     fmt::format("a multiple of the scenario's step {:g} s", dt), fmt::format("{:g} s", a.sweep.dt_s));
+                     fmt::format("a multiple of the scenario's step {:g} s", dt), fmt::format("{:g} s", sweep.dt_s));
   std::string out_name = a.output;
   if (out_name.empty()) {
     if (!has_aircraft)
@@ -418,7 +453,7 @@ int run_sweep(const SweepCmd& a) {
   const std::string out_sig = resolve_output(sim.diagram(), out_name, a.s.scenario);
   const SignalRef u_ref = sim.signal(a.control + ".y");
   const SignalRef y_ref = sim.diagram().find_signal_or_input(out_sig);
-  const size_t n = a.sweep.sample_count();
+  const size_t n = sweep.sample_count();
   std::vector<double> u, y;
   u.reserve(n);
   y.reserve(n);
@@ -432,22 +467,23 @@ int run_sweep(const SweepCmd& a) {
     y.push_back(y_ref.data[0]);
   }
   IdentifyOptions opt;
-  opt.w_lo_radps = a.sweep.w0_radps;
-  opt.w_hi_radps = a.sweep.w1_radps;
+  opt.w_lo_radps = sweep.w0_radps;
+  opt.w_hi_radps = sweep.w1_radps;
   opt.fit.kind = parse_tf_model_kind(a.fit);
   opt.fit.fit_delay = a.fit_delay;
-  const Identification id = identify(u, y, a.sweep.dt_s, opt);
+  const Identification id = identify(u, y, sweep.dt_s, opt);
   const fs::path out = a.out.empty() ? fs::path("runs") / (fs::path(a.s.scenario).stem().string() + "_sweep") : fs::path(a.out);
   std::string port = out_sig.rfind("aircraft.", 0) == 0 ? out_sig.substr(9) : out_sig;
   for (char& ch : port)
     if (ch == '.' || ch == '[' || ch == ']') ch = '_';
-  write_identification(out, fs::path(a.s.scenario).stem().string(), a.control, port, u, y, a.sweep.dt_s, id, &a.sweep);
+  write_identification(out, fs::path(a.s.scenario).stem().string(), a.control, port, u, y, sweep.dt_s, id, opt,
+                       &sweep);
   return 0;
 }
 
 struct IdentifyCmd {
   std::string csv, input, output, time = "time_s", out, fit = "second";
-  double w0 = 0.2, w1 = 12.0;
+  std::string w0 = "0.2 rad/s", w1 = "12 rad/s";
   bool fit_delay = false;
 };
 
@@ -463,13 +499,13 @@ int run_identify(const IdentifyCmd& a) {
                        fmt::format("evenly spaced samples (dt {:g} s)", dt),
                        fmt::format("a step of {:g} s", u.t_s[i] - u.t_s[i - 1]));
   IdentifyOptions opt;
-  opt.w_lo_radps = a.w0;
-  opt.w_hi_radps = a.w1;
+  opt.w_lo_radps = parse_option_quantity(a.w0, "rad/s", "--w0");
+  opt.w_hi_radps = parse_option_quantity(a.w1, "rad/s", "--w1");
   opt.fit.kind = parse_tf_model_kind(a.fit);
   opt.fit.fit_delay = a.fit_delay;
   const Identification id = identify(u.y, y.y, dt, opt);
   const fs::path out = a.out.empty() ? fs::path("runs") / (fs::path(a.csv).stem().string() + "_identify") : fs::path(a.out);
-  write_identification(out, fs::path(a.csv).filename().string(), a.input, a.output, u.y, y.y, dt, id, nullptr);
+  write_identification(out, fs::path(a.csv).filename().string(), a.input, a.output, u.y, y.y, dt, id, opt, nullptr);
   return 0;
 }
 
@@ -688,14 +724,18 @@ void add_analysis_commands(CLI::App& app, std::function<int()>& action) {
     add_scenario_options(c, a->s, true);
     c->add_option("--control", a->control, "The input swept: elevator, aileron, rudder, throttle or an [inputs] name")->capture_default_str();
     c->add_option("--output", a->output, "Response signal (block.port, or a port name such as q_radps)");
-    c->add_option("--w0", a->sweep.w0_radps, "Start frequency, rad/s")->capture_default_str();
-    c->add_option("--w1", a->sweep.w1_radps, "End frequency, rad/s")->capture_default_str();
-    c->add_option("--duration", a->sweep.duration_s, "Sweep duration, s")->capture_default_str();
-    c->add_option("--dt", a->sweep.dt_s, "Sample interval, s (a multiple of the scenario's step)")->capture_default_str();
-    c->add_option("--amplitude", a->sweep.amplitude, "Amplitude in the control's unit (rad for surfaces)")->capture_default_str();
-    c->add_option("--lead-in", a->sweep.lead_in_s, "Trim recorded before the sweep, s")->capture_default_str();
-    c->add_option("--lead-out", a->sweep.lead_out_s, "Trim recorded after the sweep, s")->capture_default_str();
-    c->add_option("--fit", a->fit, "Model fitted: gain, first, second")->capture_default_str();
+    c->add_option("--w0", a->w0, "Start frequency with its unit (rad/s when bare; Hz, deg/s)")->capture_default_str();
+    c->add_option("--w1", a->w1, "End frequency with its unit (rad/s when bare)")->capture_default_str();
+    c->add_option("--duration", a->duration, "Sweep duration with its unit (s when bare)")->capture_default_str();
+    c->add_option("--dt", a->dt, "Sample interval (s when bare; a multiple of the scenario's step)")->capture_default_str();
+    c->add_option("--amplitude", a->amplitude,
+                  "Amplitude with its unit, e.g. \"1 deg\" (rad when bare for surfaces); default 1 deg of elevator, "
+                  "2 deg of aileron or rudder, 0.05 of throttle, 1 deg of an [inputs] angle");
+    c->add_option("--lead-in", a->lead_in, "Trim recorded before the sweep (s when bare)")->capture_default_str();
+    c->add_option("--lead-out", a->lead_out, "Trim recorded after the sweep (s when bare)")->capture_default_str();
+    c->add_option("--fit", a->fit,
+                  "Model fitted: gain, first, second, second_zero (K (s + 1/T_theta2) / (s^2 + 2 zeta wn s + wn^2), "
+                  "pitch rate / elevator)")->capture_default_str();
     c->add_flag("--fit-delay", a->fit_delay, "Also fit a time delay");
     c->add_option("--out", a->out, "Output folder (default runs/<scenario>_sweep)");
     c->callback([&action, a] { action = [a] { return run_sweep(*a); }; });
@@ -707,9 +747,9 @@ void add_analysis_commands(CLI::App& app, std::function<int()>& action) {
     c->add_option("--input", a->input, "Input column, e.g. elevator_rad")->required();
     c->add_option("--output", a->output, "Output column, e.g. q_radps")->required();
     c->add_option("--time", a->time, "Time column")->capture_default_str();
-    c->add_option("--w0", a->w0, "Lowest frequency of the estimate, rad/s")->capture_default_str();
-    c->add_option("--w1", a->w1, "Highest frequency of the estimate, rad/s")->capture_default_str();
-    c->add_option("--fit", a->fit, "Model fitted: gain, first, second")->capture_default_str();
+    c->add_option("--w0", a->w0, "Lowest frequency of the estimate with its unit (rad/s when bare)")->capture_default_str();
+    c->add_option("--w1", a->w1, "Highest frequency of the estimate with its unit (rad/s when bare)")->capture_default_str();
+    c->add_option("--fit", a->fit, "Model fitted: gain, first, second, second_zero")->capture_default_str();
     c->add_flag("--fit-delay", a->fit_delay, "Also fit a time delay");
     c->add_option("--out", a->out, "Output folder (default runs/<csv name>_identify)");
     c->callback([&action, a] { action = [a] { return run_identify(*a); }; });
