@@ -1,5 +1,6 @@
 #include "analysis/linearize_report.h"
 
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -72,12 +73,16 @@ std::string matrix_text(const Eigen::MatrixXd& m, const std::vector<std::string>
                         const std::vector<std::string>& cols) {
   size_t w0 = 4;
   for (const auto& r : rows) w0 = std::max(w0, r.size());
+  // Each column as wide as its whole name (a name cut to its last 14
+  // characters, "rcraft.east_ft", reads as another name).
+  std::vector<size_t> widths;
+  for (const auto& c : cols) widths.push_back(std::max<size_t>(14, c.size()));
   std::string s = fmt::format("  {:<{}}", "", w0);
-  for (const auto& c : cols) s += fmt::format(" {:>14}", c.size() > 14 ? c.substr(c.size() - 14) : c);
+  for (size_t j = 0; j < cols.size(); ++j) s += fmt::format(" {:>{}}", cols[j], widths[j]);
   s += "\n";
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     s += fmt::format("  {:<{}}", rows[size_t(i)], w0);
-    for (Eigen::Index j = 0; j < m.cols(); ++j) s += fmt::format(" {:>14.6g}", m(i, j));
+    for (Eigen::Index j = 0; j < m.cols(); ++j) s += fmt::format(" {:>{}.6g}", m(i, j), widths[size_t(j)]);
     s += "\n";
   }
   return s;
@@ -133,9 +138,18 @@ std::string format_trim(const TrimResult& t) {
   return s;
 }
 
-std::string format_derivatives(const DimensionalDerivatives& d) {
-  std::string s = fmt::format("Dimensional derivatives (stability axes, U0 = {:.6g} ft/s, theta0 = {:.4g} deg)\n",
+std::string format_derivatives(const DimensionalDerivatives& d, double trim_phi_rad) {
+  std::string s = fmt::format("Dimensional derivatives (stability axes, U0 = {:.6g} ft/s, theta0 = {:.4g} deg;\n"
+                              "  the SAD's analytic small-perturbation derivatives, which assume wings-level "
+                              "straight flight)\n",
                               d.u0_fps, d.theta0_rad * kDegPerRad);
+  // A banked trim is not the reference condition those derivatives describe:
+  // say so where the numbers are, not only in the docs.
+  if (std::abs(trim_phi_rad) > 1e-6) {
+    s += fmt::format("  NOTE: this trim is banked (phi = {:.3g} deg, a turn); the table below is the "
+                     "wings-level reference, not this condition: use the A matrix above for the turn\n",
+                     trim_phi_rad * kDegPerRad);
+  }
   for (const auto& e : derivative_table(d)) s += fmt::format("  {:<6} {:>14.6g}  {}\n", e.name, e.value, e.unit);
   return s;
 }

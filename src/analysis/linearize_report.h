@@ -31,7 +31,9 @@ void to_json(nlohmann::json& j, const DimensionalDerivatives& d);
 // "A (n x n), rows/columns: ..." tables with names, %.6g.
 std::string format_linear_model(const LinearModel& m, const std::string& title);
 std::string format_trim(const TrimResult& t);
-std::string format_derivatives(const DimensionalDerivatives& d);
+// The SAD's analytic derivatives assume wings-level flight; trim_phi_rad != 0
+// (a turn) adds a note saying the table is not the trimmed condition.
+std::string format_derivatives(const DimensionalDerivatives& d, double trim_phi_rad = 0.0);
 
 // Plain port names from signal names (see above).
 std::vector<std::string> port_names(const std::vector<std::string>& names);

@@ -277,12 +277,22 @@ FullModes classify_modes(const Eigen::MatrixXd& a, const StateSplit& split) {
   if (solver.info() != Eigen::Success) {
     throw InputError(SourcePlace{}, "eigenvalues of A did not converge");
   }
-  Roots lon, lat;
+  // Each root (a pair as one unit) with the longitudinal fraction of its
+  // eigenvector. A set gets as many roots as it has states: in a turn the
+  // spiral's eigenvector leans on theta and q (the bank couples heading into
+  // pitch attitude), so a "larger share" rule gave it to the longitudinal set,
+  // where it showed as "other"; ranking by fraction keeps 4 + 4 for 4 + 4 states.
+  struct Owned {
+    Roots roots;
+    double lon_fraction;
+  };
+  std::vector<Owned> units;
   const Eigen::VectorXcd ev = solver.eigenvalues();
   const Eigen::MatrixXcd vec = solver.eigenvectors();
   for (Eigen::Index k = 0; k < ev.size(); ++k) {
     std::complex<double> r = ev[k];
     if (std::abs(r.imag()) <= 1e-12 * std::max(1.0, std::abs(r))) r = {r.real(), 0.0};
+    if (r.imag() < 0.0) continue;  // the conjugate travels with its pair
     double share[2] = {0.0, 0.0};
     for (Eigen::Index i = 0; i < a.rows(); ++i) {
       const int who = owner[static_cast<size_t>(i)];
@@ -290,7 +300,19 @@ FullModes classify_modes(const Eigen::MatrixXd& a, const StateSplit& split) {
     }
     // Roots that live only in ignored states (N, E, psi integrators) are dropped.
     if (std::max(share[0], share[1]) < 1e-12) continue;
-    (share[0] >= share[1] ? lon : lat).push_back(r);
+    Roots roots{r};
+    if (r.imag() > 0.0) roots.push_back(std::conj(r));
+    units.push_back({roots, share[0] / (share[0] + share[1])});
+  }
+  std::stable_sort(units.begin(), units.end(),
+                   [](const Owned& x, const Owned& y) { return x.lon_fraction > y.lon_fraction; });
+  const std::size_t n_lon = split.longitudinal.size();
+  Roots lon, lat;
+  for (const Owned& u : units) {
+    const bool fits = lon.size() + u.roots.size() <= n_lon;
+    // Past the count, only a root that is clearly longitudinal still goes there.
+    Roots& to = (fits && u.lon_fraction > 0.05) || u.lon_fraction > 0.95 ? lon : lat;
+    to.insert(to.end(), u.roots.begin(), u.roots.end());
   }
   return {name_longitudinal(lon), name_lateral(lat)};
 }

@@ -77,9 +77,11 @@ ModeSet lateral_modes(const Eigen::MatrixXd& a);
 
 // Which states of a full (e.g. 12-state 6-DOF) A are longitudinal and which are
 // lateral-directional (0-based indices; the rest, such as N, E, psi, are
-// ignored). Every root of the full A is given to the set its eigenvector
-// lives in (the larger share of |v|^2 on the set's states), then each set is
-// named with the rules above. For a symmetric trim the split is exact.
+// ignored). Roots are ranked by the longitudinal share of |v|^2 of their
+// eigenvector; the most longitudinal fill the longitudinal set up to its
+// number of states, the rest are lateral; then each set is named with the
+// rules above. For a symmetric trim the split is exact; in a turn (coupled)
+// the count keeps the spiral lateral.
 struct StateSplit {
   std::vector<int> longitudinal;
   std::vector<int> lateral;
