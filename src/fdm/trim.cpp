@@ -197,7 +197,12 @@ TrimResult trim_sixdof(const SixDofModel& model, const TrimRequest& rq, const Tr
   SixDofAux aux;
   RigidBodyState xdot;
   sixdof_derivatives(model, pt.x.data(), pt.in, xdot.data(), &aux);
-  out.load_factor_g = aux.specific_force_fps2.norm() / model.g_fps2;
+  // n = (L + T sin alpha) / W: the specific force along the wind axes' -z,
+  // normal to the flight path in the plane of symmetry. Its magnitude would
+  // read 1 in every steady climb; n is cos(gamma) there, 1/cos(phi) in a
+  // level turn.
+  const Eigen::Vector3d& f = aux.specific_force_fps2;
+  out.load_factor_g = (std::sin(out.alpha_rad) * f.x() - std::cos(out.alpha_rad) * f.z()) / model.g_fps2;
 
   const double deg = kDegPerRad;
   if (!(out.max_residual < opt.tolerance))

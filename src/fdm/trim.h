@@ -82,7 +82,10 @@ struct TrimResult {
   Eigen::Matrix<double, 7, 1> residual = Eigen::Matrix<double, 7, 1>::Zero();
   double max_residual = 0;
   int iterations = 0;
-  double load_factor_g = 0;  // |specific force| / g0 (1 in straight flight, 1/cos(phi) level turn)
+  // n = (L + T sin alpha) / W, the specific force normal to the flight path
+  // (wind axes' -z) over g0: 1 in level flight, cos(gamma) in a steady climb,
+  // 1/cos(phi) in a level turn.
+  double load_factor_g = 0;
 };
 
 // Throws InputError when the request itself is bad (V <= 0, density <= 0,

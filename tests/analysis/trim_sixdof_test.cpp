@@ -52,6 +52,10 @@ void expect_wind_axis_balance(const SixDofModel& m, const TrimRequest& rq, const
   EXPECT_NEAR(thrust * std::sin(a) + lift - s.weight_lbf * std::cos(g), 0.0, 1e-6);
   EXPECT_NEAR(s.cm1 + s.cma_per_rad * a + s.cmde_per_rad * de, 0.0, 1e-12);
   EXPECT_NEAR(t.theta_rad, a + g, 1e-12);
+  // Load factor from the same independent force balance: (L + T sin a) / W,
+  // which the second equation above makes cos(gamma).
+  EXPECT_NEAR(t.load_factor_g, (thrust * std::sin(a) + lift) / s.weight_lbf, 1e-9);
+  EXPECT_NEAR(t.load_factor_g, std::cos(g), 1e-9);
   EXPECT_NEAR(t.phi_rad, 0.0, 1e-12);
   EXPECT_NEAR(t.inputs.aileron_rad, 0.0, 1e-12);
   EXPECT_NEAR(t.inputs.rudder_rad, 0.0, 1e-12);
