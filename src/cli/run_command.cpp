@@ -37,6 +37,7 @@ struct RunArgs {
   bool explain = false;
   bool quiet = false;
   bool plot = false;
+  bool debug_line = false;
   // Display options: empty / 0 = the scenario's [display] settings.
   std::string frames_dir, video, view, hud;
   double fps = 0;
@@ -86,6 +87,7 @@ int run_scenario(const RunArgs& a) {
     o.hud = a.hud.empty() ? sc.display.hud : a.hud;
     o.width_px = a.width_px > 0 ? a.width_px : sc.display.width_px;
     o.height_px = a.height_px > 0 ? a.height_px : sc.display.height_px;
+    o.debug_line = a.debug_line;
     for (const auto& cv : sc.display.custom_views) {
       ViewConfig v = view_preset(cv.base);
       v.name = cv.name;
@@ -148,6 +150,8 @@ void add_run_command(CLI::App& app, std::function<int()>& action) {
   run->add_option("--video", args->video, "Write an MP4 of the view (needs ffmpeg)");
   run->add_option("--fps", args->fps, "Frames per second of simulated time (default: the scenario's [display] fps, 30)")->check(CLI::Range(1.0, 240.0));
   run->add_option("--view", args->view, "front, left, right, chase, tower, or several joined with + (default: [display] views)");
+  run->add_flag("--debug-line", args->debug_line,
+                "Stamp frame time, fps and step on each --frames/--video frame (off by default; the live panel shows it)");
   run->add_option("--hud", args->hud, "HUD layout: full, minimal, none")->check(CLI::IsMember({"full", "minimal", "none"}));
   run->add_option("--width", args->width_px, "Width of each view, px")->check(CLI::Range(64, 4096));
   run->add_option("--height", args->height_px, "Height of each view, px")->check(CLI::Range(64, 4096));

@@ -51,7 +51,10 @@ struct OffscreenRunOptions {
   std::string hud = "full";   // "full", "minimal" or "none"
   std::string scenery_file;   // empty = scenery/default_airfield.toml
   std::string aircraft_model; // empty = aircraft/pheagle_jet.obj; "none" = no model
-  bool debug_line = true;     // frame time etc. at the bottom of each frame
+  // Frame time, fps and step at the bottom of each frame: off for frames a
+  // class watches (`run --frames/--video`; `--debug-line` turns it on), on in
+  // the live panel (RenderSettings' default).
+  bool debug_line = false;
   int encoder_threads = 2;    // PNG encoders
 };
 

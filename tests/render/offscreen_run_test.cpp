@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "render/textures.h"
 #include "render/video_pipe.h"
@@ -90,6 +91,35 @@ TEST(OffscreenRun, FrameCountNumberingAndTiming) {
     const double theta = kPitchRateDegps * (n / 10.0) * kDeg;
     EXPECT_NEAR(sky_rows(img, 160), 120 + f_px * std::tan(theta), 1.0) << "frame " << n;
   }
+  fs::remove_all(dir);
+}
+
+// Frames for a class carry no wall-clock debug line unless asked for: the
+// default frame is the debug_line = false frame, pixel for pixel, and asking
+// for the line changes it (issue 15, item 3).
+TEST(OffscreenRun, FramesHaveNoDebugLineUnlessAskedFor) {
+  const fs::path dir = fresh_dir("debug_line");
+  const std::string scenery = bare_scenery_file(dir);
+  auto frame = [&](const std::string& name, std::optional<bool> debug_line) {
+    OffscreenRunOptions o;
+    o.frames_dir = (dir / name).string();
+    o.fps = 1;
+    o.width_px = 320;
+    o.height_px = 240;
+    o.hud = "none";
+    o.aircraft_model = "none";
+    o.scenery_file = scenery;
+    if (debug_line) o.debug_line = *debug_line;
+    OffscreenRun run(o);
+    run.offer(pitching(0.0));
+    EXPECT_EQ(run.finish(), 1u);
+    return load_png((dir / name / "frame_000000.png").string()).rgba;
+  };
+  const auto by_default = frame("default", std::nullopt);
+  const auto off = frame("off", false);
+  const auto on = frame("on", true);
+  EXPECT_TRUE(by_default == off) << "the default frame carries something the debug-line-off frame does not";
+  EXPECT_FALSE(on == off) << "--debug-line drew nothing";
   fs::remove_all(dir);
 }
 
