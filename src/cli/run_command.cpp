@@ -18,6 +18,7 @@
 #ifdef PHEAGLE_HAVE_RENDER
 #include "render/offscreen_observer.h"
 #include "render/offscreen_run.h"
+#include "render/video_pipe.h"
 #include "render/view_presets.h"
 #endif
 
@@ -45,6 +46,15 @@ struct RunArgs {
 };
 
 int run_scenario(const RunArgs& a) {
+#ifdef PHEAGLE_HAVE_RENDER
+  // Checked before flying: a class should not wait out a whole run to learn
+  // that the video cannot be written.
+  if (!a.video.empty() && find_on_path("ffmpeg").empty()) {
+    throw InputError(SourcePlace{"--video", 0, 0}, "video encoder for " + a.video,
+                     "ffmpeg on the PATH (apt-get install ffmpeg); PNG frames need none (--frames DIR)",
+                     "no ffmpeg");
+  }
+#endif
   std::vector<ScenarioOverride> overrides;
   for (const auto& s : a.sets) overrides.push_back(parse_override(s));
   Scenario sc = load_scenario(a.scenario, overrides);

@@ -12,6 +12,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -102,6 +103,26 @@ TEST(Cli, OffScreenFramesFollowTheScenarioDisplayAndTheCommandLine) {
   n = 0;
   for (const auto& e : fs::directory_iterator(out / "g")) n += e.path().extension() == ".png";
   EXPECT_EQ(n, 5);
+}
+
+// --video without ffmpeg fails before the run, not after it (issue 15 item 11):
+// with PATH emptied, a 600 s scenario must stop at once with no run.csv.
+TEST(Cli, VideoWithoutFfmpegFailsBeforeFlying) {
+  const auto out = temp_dir("video_no_ffmpeg");
+  fs::create_directories(out);
+  std::ofstream(out / "s.toml") << "[sim]\nduration_s = 600\n[aircraft]\nsad = \"navion.sad\"\n";
+  const std::string saved_path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", (out / "empty_bin").c_str(), 1);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = run("run " + (out / "s.toml").string() + " --out " + (out / "r").string() + " -q --video " +
+                     (out / "v.mp4").string());
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  setenv("PATH", saved_path.c_str(), 1);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("ffmpeg"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--video"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "r" / "run.csv"));
+  EXPECT_LT(wall_s, 5.0);
 }
 
 TEST(Cli, ScenarioViewsSetDirectionAndFieldOfView) {
