@@ -157,6 +157,7 @@ int fly(const FlyArgs& a) {
   o.fps = a.fps;
   o.views = a.view.empty() ? sc.display.views : a.view;
   o.hud = a.hud.empty() ? sc.display.hud : a.hud;
+  o.aircraft_model = sc.display.model;
   o.width_px = a.width_px > 0 ? a.width_px : sc.display.width_px;
   o.height_px = a.height_px > 0 ? a.height_px : sc.display.height_px;
   auto frames = std::make_unique<OffscreenObserver>(sim.diagram(), o);

@@ -336,6 +336,25 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     display.fail(s.display.width_px < 64 || s.display.width_px > 4096 ? "width_px" : "height_px",
                  "a size from 64 to 4096 px", std::to_string(s.display.width_px) + " x " + std::to_string(s.display.height_px));
   s.display.fps = display.number("fps", 30.0);
+  // The 3D model the chase and tower views draw: [display] model names an OBJ
+  // (a path, or a file of the aircraft folder); without it, the aircraft's
+  // own <sad stem>.obj when the folder has one (navion.sad -> navion.obj).
+  s.display.model = display.string("model", "");
+  if (s.display.model.empty() && has_aircraft && aircraft.has("sad")) {
+    const auto obj = load.aircraft_dir / (std::filesystem::path(aircraft.string("sad")).stem().string() + ".obj");
+    if (std::filesystem::exists(obj)) s.display.model = obj.string();
+  } else if (!s.display.model.empty() && s.display.model != "none") {
+    const std::filesystem::path given = s.display.model;
+    const std::filesystem::path near_scenario = given.is_absolute() ? given : dir / given;
+    if (std::filesystem::exists(near_scenario)) {
+      s.display.model = near_scenario.string();
+    } else if (std::filesystem::exists(load.aircraft_dir / given)) {
+      s.display.model = (load.aircraft_dir / given).string();
+    } else {
+      display.fail("model", "an OBJ file beside the scenario or in " + load.aircraft_dir.string() + ", or \"none\"",
+                   "'" + s.display.model + "' (in neither)");
+    }
+  }
   if (!(s.display.fps >= 1 && s.display.fps <= 240)) display.fail("fps", "1 to 240 frames per second", display.describe("fps"));
   const Config views = display.table("view");
   for (const auto& name : views.keys()) {

@@ -52,6 +52,7 @@ struct DisplaySettings {
   std::string hud = "full";     // full | minimal | none
   int width_px = 1024, height_px = 768;  // of each view
   double fps = 30;              // off-screen frames per simulated second
+  std::string model;            // aircraft OBJ of the chase/tower views; "" = the default model
 };
 
 struct Scenario {
