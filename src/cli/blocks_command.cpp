@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "cli/composition_help.h"
 #include "cli/subcommands.h"
 #include "sim/block_registry.h"
 #include "sim/scenario.h"
@@ -21,13 +22,20 @@ int list_blocks() {
     }
     fmt::print("  {:<22} {}\n", t->type, t->summary);
   }
+  fmt::print("\ncomposition (scenario keys, not block types):\n");
+  for (auto* h = composition_help_begin(); h != composition_help_end(); ++h)
+    fmt::print("  {:<22} {}\n", h->name, h->summary);
   fmt::print("\n`pheagle help TYPE` shows a block's ports, states, parameters and equations.\n");
   return 0;
 }
 
 int help_block(const std::string& type) {
+  if (const CompositionHelp* h = find_composition_help(type)) {
+    fmt::print("{}\n", h->text);
+    return 0;
+  }
   const BlockType* t = all_blocks().find(type);
-  if (!t) throw InputError(SourcePlace{"pheagle help", 0, 0}, "block type", "a name from `pheagle blocks`", "'" + type + "'");
+  if (!t) throw InputError(SourcePlace{"pheagle help", 0, 0}, "block type", "a name from `pheagle blocks` (a block type, or subsystem, include, set)", "'" + type + "'");
   LoadContext load;
   load.aircraft_dir = default_aircraft_dir();
   load.scenario_dir = load.aircraft_dir;

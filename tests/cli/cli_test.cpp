@@ -105,6 +105,25 @@ TEST(Cli, OffScreenFramesFollowTheScenarioDisplayAndTheCommandLine) {
   EXPECT_EQ(n, 5);
 }
 
+// The composition keys shipped scenarios use are listed and explained
+// (issue 15 item 11): `pheagle help subsystem` was an error.
+TEST(Cli, SubsystemIncludeAndSetHaveHelp) {
+  const auto blocks = run("blocks");
+  ASSERT_EQ(blocks.code, 0) << blocks.output;
+  for (const char* k : {"subsystem", "include", "set"}) EXPECT_NE(blocks.output.find(std::string("  ") + k + " "), std::string::npos) << k;
+  const auto sub = run("help subsystem");
+  ASSERT_EQ(sub.code, 0) << sub.output;
+  for (const char* s : {"[subsystem]", "in.PORT", "set = {", "lib/helicopter_mfcs_axis.toml"})
+    EXPECT_NE(sub.output.find(s), std::string::npos) << s;
+  EXPECT_EQ(run("help include").code, 0);
+  EXPECT_EQ(run("help set").code, 0);
+  std::ifstream doc(std::string(PHEAGLE_SOURCE_DIR) + "/docs/scenarios.md");
+  std::stringstream text;
+  text << doc.rdbuf();
+  for (const char* s : {"type = \"subsystem\"", "include = \"navion_gear.toml\"", "set = {", "[subsystem]"})
+    EXPECT_NE(text.str().find(s), std::string::npos) << s;
+}
+
 // --video without ffmpeg fails before the run, not after it (issue 15 item 11):
 // with PATH emptied, a 600 s scenario must stop at once with no run.csv.
 TEST(Cli, VideoWithoutFfmpegFailsBeforeFlying) {
