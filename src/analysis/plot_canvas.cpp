@@ -45,6 +45,33 @@ std::string driver_for(const std::filesystem::path& file) {
                    ext.empty() ? "none" : ext);
 }
 
+// Text height (PLplot's plschr scale) at which `text` is at most `room_mm`
+// long, between lo and hi: a label longer than its panel ran into the next
+// panel's label ("throttle elevator (deg)") and off the page ("ileron").
+double fitting_scale(const std::string& text, double room_mm, double lo, double hi) {
+  plschr(0.0, hi);
+  const double len_mm = plstrl(text.c_str());
+  if (len_mm <= room_mm || len_mm <= 0.0) return hi;
+  return std::max(lo, hi * room_mm / len_mm);
+}
+
+// Page size in mm (PLplot's subpage: the whole page here).
+void page_mm(double& w_mm, double& h_mm) {
+  PLFLT x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  plgspa(&x0, &x1, &y0, &y1);
+  w_mm = x1 - x0;
+  h_mm = y1 - y0;
+}
+
+// A 1-2-5 tick step giving at most max_ticks intervals over span (at least 1).
+double nice_step(double span, int max_ticks) {
+  const double raw = span / std::max(1, max_ticks);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * mag >= raw) return m * mag;
+  return 10.0 * mag;
+}
+
 }  // namespace
 
 int series_colour(std::size_t i) { return 3 + static_cast<int>(i % kPalette.size()); }
@@ -121,7 +148,15 @@ void Canvas::panel(double x0, double x1, double y0, double y1, Range x, Range y,
   // Log axes get 1-2-5 labels written here: PLplot labels decades only
   // ("10^0", "10^1"), too few for a 0.2..12 rad/s band.
   const std::string xopt = std::string("bcst") + (log_x ? "l" : "") + (x_numbers && !log_x ? "n" : "");
-  plbox(xopt.c_str(), 0.0, 0, "bcnstv", 0.0, 0);
+  // Tick labels no closer than about 2.2 text heights: PLplot's automatic
+  // step crowded short panels ("1.3 1.2 1.1" printed over each other).
+  double w_mm = 0, h_mm = 0;
+  page_mm(w_mm, h_mm);
+  const double panel_h_mm = (y1 - y0) * h_mm;
+  PLFLT def_mm = 0, char_mm = 0;
+  plgchr(&def_mm, &char_mm);
+  const int max_ticks = std::max(1, static_cast<int>(panel_h_mm / (2.2 * char_mm)));
+  plbox(xopt.c_str(), 0.0, 0, "bcnstv", nice_step(y.hi - y.lo, max_ticks), 0);
   if (log_x && x_numbers) {
     for (int decade = static_cast<int>(std::floor(x.lo)); decade <= static_cast<int>(std::ceil(x.hi));
          ++decade) {
@@ -133,10 +168,23 @@ void Canvas::panel(double x0, double x1, double y0, double y1, Range x, Range y,
       }
     }
   }
-  pllab(literal(x_label).c_str(), literal(y_label).c_str(), "");
+  pllab(literal(x_label).c_str(), "", "");
+  if (!y_label.empty()) {
+    // As long as the panel is tall at most, so stacked labels never touch.
+    const std::string text = literal(y_label);
+    const double scale = fitting_scale(text, 0.95 * panel_h_mm, 0.35, kTextScale);
+    plschr(0.0, scale);
+    // pllab's distance (5 text heights at kTextScale), kept in mm at any scale.
+    plmtex("l", 5.0 * kTextScale / scale, 0.5, 0.5, text.c_str());
+    plschr(0.0, kTextScale);
+  }
   if (!title.empty()) {
-    plschr(0.0, 1.3);
-    plmtex("t", 1.5, 0.5, 0.5, literal(title).c_str());
+    // A long title shrinks to the page width rather than running off it.
+    const std::string text = literal(title);
+    const double scale = fitting_scale(text, 0.95 * w_mm, 0.5, 1.3);
+    plschr(0.0, scale);
+    // Centred on the page (pos is a fraction of the viewport x0..x1).
+    plmtex("t", 1.5 * 1.3 / scale, (0.5 - x0) / (x1 - x0), 0.5, text.c_str());
     plschr(0.0, kTextScale);
   }
 }
@@ -171,6 +219,13 @@ void Canvas::points(const std::vector<double>& x, const std::vector<double>& y, 
   plcol0(colour);
   plschr(0.0, scale);
   plstring(static_cast<PLINT>(std::min(x.size(), y.size())), x.data(), y.data(), glyph.c_str());
+  plschr(0.0, kTextScale);
+}
+
+void Canvas::text(double x, double y, const std::string& text, int colour, double just, double scale) {
+  plcol0(colour);
+  plschr(0.0, scale);
+  plptex(x, y, 1.0, 0.0, just, literal(text).c_str());
   plschr(0.0, kTextScale);
 }
 

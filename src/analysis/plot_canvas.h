@@ -45,6 +45,8 @@ class Canvas {
   // Markers drawn as a text glyph (UTF-8, e.g. "×" for poles, "○" for zeros).
   void points(const std::vector<double>& x, const std::vector<double>& y, int colour,
               const std::string& glyph, double scale);
+  // Text at data coordinates (x, y), horizontal; just 0 = left end at x, 1 = right end.
+  void text(double x, double y, const std::string& text, int colour, double just, double scale);
   struct LegendEntry {
     std::string text;
     int colour;

@@ -1,4 +1,5 @@
 // Pole maps and root loci in the s-plane.
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -69,6 +70,12 @@ void plot_pole_map(const PoleMapPlot& plot, const std::filesystem::path& file, P
     const double c = -zeta * reach, s = std::sqrt(1.0 - zeta * zeta) * reach;
     canvas.line({0.0, c}, {0.0, s}, plotting::kGrid, 3, 1.2);
     canvas.line({0.0, c}, {0.0, -s}, plotting::kGrid, 3, 1.2);
+    // Named where the upper ray leaves the window (an unlabelled fan of rays
+    // does not say which damping is which).
+    double f = 0.9;
+    if (c < 0.0 && xr.lo < 0.0) f = std::min(f, 0.9 * xr.lo / c);
+    if (s > 0.0) f = std::min(f, 0.9 * yr.hi / s);
+    canvas.text(c * f, s * f, fmt::format("ζ = {:g}", zeta), plotting::kInk, 0.0, 0.6);
   }
   std::vector<Canvas::LegendEntry> legend;
   std::size_t colour = 0;

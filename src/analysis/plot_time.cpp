@@ -1,5 +1,7 @@
 // Time histories: one panel per signal, the runs overlaid in each.
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -53,6 +55,16 @@ void plot_time_histories(const TimeHistoryPlot& plot, const std::filesystem::pat
     }
   }
   const plotting::Range xr = plotting::range_of(xs, 0.0);
+  // One colour per series name across the whole figure, in order of first
+  // appearance: by position within a panel, a run changed colour in a panel
+  // where another run lacked the signal.
+  std::vector<std::string> names;
+  auto index_of = [&](const std::string& label) {
+    const auto it = std::find(names.begin(), names.end(), label);
+    if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
+    names.push_back(label);
+    return names.size() - 1;
+  };
   Canvas canvas(file, size.width_px, size.height_px);
   const auto slots = stack(std::vector<double>(plot.panels.size(), 1.0), 0.025);
   for (std::size_t p = 0; p < plot.panels.size(); ++p) {
@@ -64,8 +76,8 @@ void plot_time_histories(const TimeHistoryPlot& plot, const std::filesystem::pat
     canvas.panel(0.11, 0.96, slots[p].y0, slots[p].y1, xr, yr, false,
                  bottom ? plot.x_label : "", panel.y_label, p == 0 ? plot.title : "", bottom);
     std::vector<Canvas::LegendEntry> legend;
-    for (std::size_t i = 0; i < panel.series.size(); ++i) {
-      const auto& s = panel.series[i];
+    for (const auto& s : panel.series) {
+      const std::size_t i = index_of(s.label);
       canvas.line(s.x, s.y, plotting::series_colour(i), plotting::series_style(i), 2.0);
       if (!s.label.empty()) {
         legend.push_back({s.label, plotting::series_colour(i), plotting::series_style(i), ""});

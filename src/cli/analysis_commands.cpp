@@ -31,7 +31,9 @@
 #include "analysis/modes.h"
 #include "analysis/plot.h"
 #include "analysis/root_locus.h"
+#include "analysis/run_figures.h"
 #include "analysis/sweep.h"
+#include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "fdm/sixdof_block.h"
 #include "sim/scenario.h"
@@ -60,7 +62,7 @@ struct ScenarioArgs {
 };
 
 void add_scenario_options(CLI::App* cmd, ScenarioArgs& a, bool trim_options) {
-  cmd->add_option("scenario", a.scenario, "Scenario file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scenario", a.scenario, "Scenario file (TOML; a shipped one by name)")->required()->transform(data_file("scenarios", "scenario file"));
   cmd->add_option("--set", a.sets, "Override a scenario key, e.g. --set sim.dt_s=0.005");
   if (!trim_options) return;
   cmd->add_option("--speed", a.trim.speed, "Trim true airspeed, ft/s or with a unit (\"90 kt\"); default the scenario's [trim] or the SAD's U1");
@@ -620,10 +622,9 @@ int run_root_locus(const RootLocusCmd& a) {
 
 // ---- run --plot -------------------------------------------------------------
 
-// The standard figures of a run from its CSV: longitudinal and lateral time
-// histories for an aircraft's standard columns, else every column (up to 8
-// panels a figure). Angles in deg, rates in deg/s.
-int write_run_plots(const fs::path& csv, const fs::path& out_dir) {
+// The standard figures of a run from its CSV (analysis/run_figures.h), titled
+// with the scenario's title.
+int write_run_plots(const fs::path& csv, const fs::path& out_dir, const std::string& title) {
   std::ifstream f(csv);
   std::string header;
   if (!f || !std::getline(f, header))
@@ -640,54 +641,10 @@ int write_run_plots(const fs::path& csv, const fs::path& out_dir) {
     for (std::string cell; std::getline(ls, cell, ',') && i < cols.size(); ++i) data[cols[i]].push_back(std::stod(cell));
   }
   if (!data.count("time_s")) throw InputError(SourcePlace{csv.string(), 1, 0}, "recording", "a time_s column", header);
-  const auto& t = data["time_s"];
-  auto panel = [&](const std::string& col) {
-    std::string label = col;
-    std::vector<double> v = data[col];
-    auto ends = [&](const char* s) { return col.size() > std::strlen(s) && col.compare(col.size() - std::strlen(s), std::string::npos, s) == 0; };
-    if (ends("_rad")) {
-      for (double& x : v) x *= kDegPerRad;
-      label = col.substr(0, col.size() - 4) + " (deg)";
-    } else if (ends("_radps")) {
-      for (double& x : v) x *= kDegPerRad;
-      label = col.substr(0, col.size() - 6) + " (deg/s)";
-    } else if (ends("_ft")) {
-      label = col.substr(0, col.size() - 3) + " (ft)";
-    } else if (ends("_fps")) {
-      label = col.substr(0, col.size() - 4) + " (ft/s)";
-    } else if (ends("_g")) {
-      label = col.substr(0, col.size() - 2) + " (g)";
-    }
-    return TimeHistoryPanel{label, {Series{col, t, v}}};
-  };
-  std::vector<std::pair<std::string, std::vector<std::string>>> figures;
-  const std::vector<std::string> lon = {"elevator_rad", "throttle", "vt_fps", "alt_ft", "alpha_rad", "theta_rad", "q_radps", "nz_g"};
-  const std::vector<std::string> lat = {"aileron_rad", "rudder_rad", "beta_rad", "phi_rad", "p_radps", "r_radps", "psi_rad"};
-  auto present = [&](const std::vector<std::string>& want) {
-    std::vector<std::string> have;
-    for (const auto& c : want)
-      if (data.count(c)) have.push_back(c);
-    return have;
-  };
-  if (present(lon).size() >= 4) {
-    figures.push_back({"longitudinal", present(lon)});
-    figures.push_back({"lateral", present(lat)});
-  } else {
-    std::vector<std::string> rest;
-    for (const auto& c : cols)
-      if (c != "time_s") rest.push_back(c);
-    for (size_t i = 0; i < rest.size(); i += 8)
-      figures.push_back({fmt::format("signals_{}", i / 8 + 1),
-                         std::vector<std::string>(rest.begin() + long(i), rest.begin() + long(std::min(rest.size(), i + 8)))});
-  }
-  for (const auto& [name, chosen] : figures) {
-    if (chosen.empty()) continue;
-    TimeHistoryPlot p;
-    p.title = csv.parent_path().filename().string() + ": " + name;
-    for (const auto& c : chosen) p.panels.push_back(panel(c));
-    plot_time_histories(p, out_dir / (name + ".png"), PlotSize{1200, int(200 + 170 * chosen.size())});
-    plot_time_histories(p, out_dir / (name + ".svg"), PlotSize{1200, int(200 + 170 * chosen.size())});
-    spdlog::info("plotted {}", (out_dir / (name + ".png")).string());
+  for (const RunFigure& f : run_figures(title, cols, data)) {
+    plot_time_histories(f.plot, out_dir / (f.name + ".png"), f.size);
+    plot_time_histories(f.plot, out_dir / (f.name + ".svg"), f.size);
+    spdlog::info("plotted {}", (out_dir / (f.name + ".png")).string());
   }
   return 0;
 }
@@ -743,7 +700,7 @@ void add_analysis_commands(CLI::App& app, std::function<int()>& action) {
   {
     auto a = std::make_shared<IdentifyCmd>();
     auto* c = app.add_subcommand("identify", "Frequency response and low-order fit from a recorded flight (CSV)");
-    c->add_option("csv", a->csv, "Recorded flight (CSV with a header, e.g. a run.csv)")->required()->check(CLI::ExistingFile);
+    c->add_option("csv", a->csv, "Recorded flight (CSV with a header, e.g. a run.csv)")->required()->check(data_file("", "recorded flight (CSV)"));
     c->add_option("--input", a->input, "Input column, e.g. elevator_rad")->required();
     c->add_option("--output", a->output, "Output column, e.g. q_radps")->required();
     c->add_option("--time", a->time, "Time column")->capture_default_str();

@@ -25,6 +25,7 @@
 #include <spdlog/spdlog.h>
 
 #include "analysis/plot.h"
+#include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "sim/config.h"
 #include "sim/input_error.h"
@@ -191,15 +192,21 @@ std::string scenario_title(const fs::path& csv) {
   const fs::path toml = csv.parent_path() / "scenario.toml";
   if (!fs::exists(toml)) return "";
   try {
-    // A long title runs off the page: keep its head (scenario titles read
-    // "what: details").
-    std::string t = Config::load_file(toml).string("title", "");
-    if (t.size() > 50 && t.find(':') != std::string::npos) t = t.substr(0, t.find(':'));
-    if (t.size() > 60) t = t.substr(0, 57) + "...";
-    return t;
+    // Whole: the plot shrinks a long title to the page width.
+    return Config::load_file(toml).string("title", "");
   } catch (const std::exception&) {
     return "";  // not ours, or damaged: fall back to the file labels
   }
+}
+
+// A column's legend name in the unit of its axis: "tf.theta_rad" on a degree
+// axis reads "tf.theta_deg" (the name in the file's unit contradicted the axis).
+std::string legend_name(const std::string& column, const Shown& s) {
+  if (s.unit.empty() || s.as == s.unit) return column;
+  std::string unit = s.as;
+  if (unit == "deg/s") unit = "degps";
+  const std::string prefix = prefix_of(column);
+  return (prefix.empty() ? "" : prefix + ".") + s.base + "_" + unit;
 }
 
 int run_plot(const PlotArgs& a) {
@@ -261,7 +268,7 @@ int run_plot(const PlotArgs& a) {
         series.y = column_values(recs[f], a.time, col, s, &series.x);
         const std::string part = per_file[f].size() > 1 ? (prefix_of(col).empty() ? col : prefix_of(col)) : "";
         if (recs.size() == 1) {
-          series.label = part.empty() ? col : part;
+          series.label = part.empty() ? legend_name(col, s) : part;
         } else {
           series.label = part.empty() ? recs[f].label : recs[f].label + ": " + part;
         }
@@ -310,7 +317,7 @@ void add_plot_command(CLI::App& app, std::function<int()>& action) {
   auto* c = app.add_subcommand("plot", "Time histories of one or several recorded runs (CSV), overlaid; PNG and SVG");
   c->add_option("csv", a->csvs, "Recorded runs (CSV with a header, e.g. runs/NAME/run.csv)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(data_file("", "recorded run (CSV)"));
   c->add_option("--signals", a->signals,
                 "Comma-separated columns, one panel each; a name also matches BLOCK.NAME (theta_rad -> tf.theta_rad, "
                 "ss.theta_rad, aircraft.theta_rad on one panel)")

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <spdlog/spdlog.h>
 
+#include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "io/csv_recorder.h"
 #include "io/scenario_recording.h"
@@ -25,7 +26,7 @@
 namespace pheagle::cli {
 
 // The standard figures of a run (cli/analysis_commands.cpp).
-int write_run_plots(const std::filesystem::path& csv, const std::filesystem::path& out_dir);
+int write_run_plots(const std::filesystem::path& csv, const std::filesystem::path& out_dir, const std::string& title);
 
 namespace {
 
@@ -95,6 +96,7 @@ int run_scenario(const RunArgs& a) {
     o.fps = a.fps > 0 ? a.fps : sc.display.fps;
     o.views = a.view.empty() ? sc.display.views : a.view;
     o.hud = a.hud.empty() ? sc.display.hud : a.hud;
+    o.aircraft_model = sc.display.model;
     o.width_px = a.width_px > 0 ? a.width_px : sc.display.width_px;
     o.height_px = a.height_px > 0 ? a.height_px : sc.display.height_px;
     o.debug_line = a.debug_line;
@@ -132,7 +134,7 @@ int run_scenario(const RunArgs& a) {
                                a.video.empty() ? "" : " and " + a.video);
   }
 #endif
-  if (a.plot && recorder) write_run_plots(recorder->path(), out);
+  if (a.plot && recorder) write_run_plots(recorder->path(), out, sc.title);
   if (r.frozen) {
     spdlog::error("the simulation froze at t = {:.3f} s: a state became NaN or infinite", sim.time_s());
     return 3;
@@ -148,7 +150,7 @@ void add_run_command(CLI::App& app, std::function<int()>& action) {
   auto* run = app.add_subcommand("run", "Fly a scenario (batch by default) and record it");
   run->add_option("scenario", args->scenario, "Scenario file (TOML), e.g. scenarios/navion_elevator_step.toml")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(data_file("scenarios", "scenario file"));
   run->add_option("--out", args->out_dir, "Output folder (default runs/<scenario name>); writes run.csv and scenario.toml");
   run->add_option("--set", args->sets, "Override a scenario key, e.g. --set sim.dt_s=0.005 --set 'inputs.elevator.amplitude=-3 deg'");
   run->add_flag("--realtime", args->realtime, "Pace to the wall clock (absolute deadlines) and report timing");

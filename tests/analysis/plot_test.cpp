@@ -19,6 +19,7 @@
 #pragma GCC diagnostic pop
 
 #include "analysis/root_locus.h"
+#include "support/svg_text.h"
 #include "analysis/test_signals.h"
 #include "sim/input_error.h"
 
@@ -33,6 +34,8 @@ namespace fs = std::filesystem;
 using pheagle::testing::Image;
 using pheagle::testing::count_near;
 using pheagle::testing::decode_png;
+using pheagle::testing::has_text;
+using pheagle::testing::svg_texts;
 
 void expect_legible_png(const fs::path& file, int w, int h, std::size_t series) {
   ASSERT_TRUE(fs::exists(file));
@@ -56,45 +59,6 @@ void expect_legible_png(const fs::path& file, int w, int h, std::size_t series) 
     colours.insert((img.rgb[i] << 16U) | (img.rgb[i + 1] << 8U) | img.rgb[i + 2]);
   }
   EXPECT_GT(colours.size(), 2 + series);
-}
-
-// The SVG's text content, character references decoded, one string per <text>.
-std::vector<std::string> svg_texts(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string svg = ss.str();
-  std::vector<std::string> out;
-  const std::regex text_re("<text[^>]*>([\\s\\S]*?)</text>");
-  const std::regex tag_re("<[^>]*>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text_re); it != std::sregex_iterator();
-       ++it) {
-    const std::string inner = std::regex_replace((*it)[1].str(), tag_re, "");
-    std::string decoded;
-    for (std::size_t i = 0; i < inner.size(); ++i) {
-      if (inner.compare(i, 3, "&#x") == 0) {
-        const auto end = inner.find(';', i);
-        const unsigned long cp = std::stoul(inner.substr(i + 3, end - i - 3), nullptr, 16);
-        if (cp < 0x80) {
-          decoded += static_cast<char>(cp);
-        } else {
-          decoded += '?';  // non-ASCII: enough for these checks
-        }
-        i = end;
-      } else {
-        decoded += inner[i];
-      }
-    }
-    out.push_back(decoded);
-  }
-  return out;
-}
-
-bool has_text(const std::vector<std::string>& texts, const std::string& s) {
-  for (const auto& t : texts) {
-    if (t.find(s) != std::string::npos) return true;
-  }
-  return false;
 }
 
 TimeHistoryPlot three_runs() {
