@@ -50,3 +50,27 @@ endif()
 if(PHEAGLE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# Installing: the program and its data where sim/data_dir.h looks for them,
+# <prefix>/bin/pheagle and <prefix>/share/pheagle/{aircraft,scenery,scenarios},
+# so `pheagle run navion_elevator_step.toml` works from any directory.
+#   cmake --install build --prefix /usr/local      # or: cd build && cpack -G DEB
+# The install step does not build `all` (a lab installs what it built).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE)
+include(GNUInstallDirs)
+install(TARGETS pheagle RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY aircraft scenery scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/pheagle)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# A .deb for the lab's PCs (Debian 12): library dependencies from
+# dpkg-shlibdeps, ffmpeg (for --video) and the HUD's font recommended.
+set(CPACK_PACKAGE_NAME pheagle)
+set(CPACK_PACKAGE_VENDOR "PhEagle project")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Real-time flight simulator for aerospace teaching labs (PhEagle II)")
+set(CPACK_PACKAGE_CONTACT "PhEagle maintainers <pheagle@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, fonts-dejavu-core")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+include(CPack)

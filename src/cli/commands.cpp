@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "sim/input_error.h"
 
@@ -10,7 +11,7 @@ namespace pheagle::cli {
 
 int main(int argc, char** argv) {
   CLI::App app{"PhEagle: a modular real-time flight simulator for teaching and research"};
-  app.set_version_flag("--version", PHEAGLE_VERSION);
+  app.set_version_flag("--version", [] { return version_text(); });
   app.require_subcommand(1);
   app.fallthrough();
   std::string log_level = "info";

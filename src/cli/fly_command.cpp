@@ -13,10 +13,12 @@
 #include <spdlog/spdlog.h>
 #include <thread>
 
+#include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "io/joystick_source.h"
 #include "io/scenario_recording.h"
 #include "io/switchable_recorder.h"
+#include "sim/data_dir.h"
 #include "sim/flight_session.h"
 #include "sim/scenario.h"
 #include "sim/stop_request.h"
@@ -52,7 +54,7 @@ bool have_display() {
 }
 
 std::string default_fly_scenario() {
-  return (std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / "fly_navion.toml").string();
+  return (find_data_dir().path / "scenarios" / "fly_navion.toml").string();
 }
 
 std::string report(const FlightStats& s) {
@@ -185,7 +187,7 @@ int fly(const FlyArgs& a) {
 void add_fly_command(CLI::App& app, std::function<int()>& action) {
   auto a = std::make_shared<FlyArgs>();
   auto* c = app.add_subcommand("fly", "Fly in real time from a joystick or the keyboard, in a window (default: the Navion at 5000 ft)");
-  c->add_option("scenario", a->scenario, "Scenario file (default scenarios/fly_navion.toml)")->check(CLI::ExistingFile);
+  c->add_option("scenario", a->scenario, "Scenario file (default scenarios/fly_navion.toml)")->transform(data_file("scenarios", "scenario file"));
   c->add_option("--out", a->out_dir, "Output folder (default runs/<scenario name>): run.csv, screenshots, frames");
   c->add_option("--set", a->sets, "Override a scenario key, e.g. --set trim.alt_ft=1000");
   c->add_option("--view", a->view, "View: front, chase, tower, left, right (V cycles them in the window)");

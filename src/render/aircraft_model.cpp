@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "sim/input_error.h"
+#include "sim/scenario.h"
 
 namespace pheagle {
 
@@ -44,6 +45,6 @@ AircraftModel load_aircraft_model(const std::string& path) {
   return m;
 }
 
-std::string default_aircraft_model_path() { return std::string(PHEAGLE_AIRCRAFT_DIR) + "/pheagle_jet.obj"; }
+std::string default_aircraft_model_path() { return (default_aircraft_dir() / "pheagle_jet.obj").string(); }
 
 }  // namespace pheagle

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include "render/scenery.h"
+#include "sim/data_dir.h"
 #include "sim/input_error.h"
 
 namespace pheagle {
@@ -290,6 +291,6 @@ Scenery load_scenery(const std::string& path) {
   return parse_scenery(text, path);
 }
 
-std::string default_scenery_path() { return std::string(PHEAGLE_SCENERY_DIR) + "/default_airfield.toml"; }
+std::string default_scenery_path() { return (find_data_dir().path / "scenery" / "default_airfield.toml").string(); }
 
 }  // namespace pheagle

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "sim/config.h"
+#include "sim/data_dir.h"
 #include "sim/input_error.h"
 
 namespace pheagle {
@@ -16,7 +17,7 @@ void add_unique(std::vector<std::string>* list, const std::string& s) {
 }  // namespace
 
 std::filesystem::path FlightCatalog::default_path() {
-  return std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / "fly_catalog.toml";
+  return find_data_dir().path / "scenarios" / "fly_catalog.toml";
 }
 
 FlightCatalog FlightCatalog::load(const std::filesystem::path& catalog_file) {

@@ -10,6 +10,7 @@
 
 #include "fdm/sad_file.h"
 #include "fdm/trim_scenario.h"
+#include "sim/data_dir.h"
 #include "sim/subsystem_ports.h"
 #include "sources/input_source.h"
 
@@ -204,7 +205,7 @@ void add_block_from_table(DiagramBuilder& builder, const std::string& name, cons
 
 std::filesystem::path default_aircraft_dir() {
   if (const char* env = std::getenv("PHEAGLE_AIRCRAFT_DIR")) return env;
-  return std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft";
+  return find_data_dir().path / "aircraft";  // installed or source tree (sim/data_dir.h)
 }
 
 ScenarioOverride parse_override(const std::string& text) {
