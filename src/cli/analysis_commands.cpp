@@ -641,10 +641,10 @@ int write_run_plots(const fs::path& csv, const fs::path& out_dir, const std::str
     for (std::string cell; std::getline(ls, cell, ',') && i < cols.size(); ++i) data[cols[i]].push_back(std::stod(cell));
   }
   if (!data.count("time_s")) throw InputError(SourcePlace{csv.string(), 1, 0}, "recording", "a time_s column", header);
-  for (const RunFigure& f : run_figures(title, cols, data)) {
-    plot_time_histories(f.plot, out_dir / (f.name + ".png"), f.size);
-    plot_time_histories(f.plot, out_dir / (f.name + ".svg"), f.size);
-    spdlog::info("plotted {}", (out_dir / (f.name + ".png")).string());
+  for (const RunFigure& fig : run_figures(title, cols, data)) {
+    plot_time_histories(fig.plot, out_dir / (fig.name + ".png"), fig.size);
+    plot_time_histories(fig.plot, out_dir / (fig.name + ".svg"), fig.size);
+    spdlog::info("plotted {}", (out_dir / (fig.name + ".png")).string());
   }
   return 0;
 }
