@@ -44,6 +44,10 @@ BodePlot bode_plot(std::string title, const FrequencyResponse& measured, const L
       case TfModelKind::SecondOrder:
         label = fmt::format("fit: wn {:.4g} rad/s, zeta {:.4g}", fitted->wn_radps, fitted->zeta);
         break;
+      case TfModelKind::SecondOrderZero:
+        label = fmt::format("fit: T_theta2 {:.4g} s, wn {:.4g} rad/s, zeta {:.4g}", fitted->t_theta2_s,
+                            fitted->wn_radps, fitted->zeta);
+        break;
     }
     if (fitted->delay_s > 0.0) label += fmt::format(", tau {:.3g} s", fitted->delay_s);
     // The model drawn over the measured band, densely.

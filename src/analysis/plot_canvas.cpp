@@ -48,9 +48,15 @@ std::string driver_for(const std::filesystem::path& file) {
 // Text height (PLplot's plschr scale) at which `text` is at most `room_mm`
 // long, between lo and hi: a label longer than its panel ran into the next
 // panel's label ("throttle elevator (deg)") and off the page ("ileron").
+// PLplot has no public string-length call, so the length is estimated from
+// the code points at 0.65 of the text height each (the sans font's widest
+// lower case letters are about that; a shade long errs on the safe side).
 double fitting_scale(const std::string& text, double room_mm, double lo, double hi) {
-  plschr(0.0, hi);
-  const double len_mm = plstrl(text.c_str());
+  PLFLT def_mm = 0, ht_mm = 0;
+  plgchr(&def_mm, &ht_mm);
+  std::size_t code_points = 0;
+  for (unsigned char c : text) code_points += (c & 0xC0U) != 0x80U ? 1U : 0U;
+  const double len_mm = 0.65 * def_mm * hi * static_cast<double>(code_points);
   if (len_mm <= room_mm || len_mm <= 0.0) return hi;
   return std::max(lo, hi * room_mm / len_mm);
 }
