@@ -1,6 +1,8 @@
 #pragma once
 // Draws 2D overlays in frame pixels: HUD frames (lines become thin quads,
-// text comes from stb_easy_font's segment glyphs) and the debug line. All
+// text is DejaVu Sans through stb_truetype, hud/truetype_font.h, or
+// stb_easy_font's segment glyphs when the font file is absent) and the
+// debug line. All
 // geometry of a frame goes in one streamed buffer and one draw call; the
 // vertex vector keeps its capacity, so steady-state frames do not allocate.
 #include <string>
@@ -18,6 +20,9 @@ struct OverlayColor {
 class OverlayRenderer {
  public:
   explicit OverlayRenderer(const GlApi& gl);
+  ~OverlayRenderer();
+  OverlayRenderer(const OverlayRenderer&) = delete;
+  OverlayRenderer& operator=(const OverlayRenderer&) = delete;
 
   void begin();
   void add_hud(const HudFrame& hud, const OverlayColor& color);
@@ -27,12 +32,15 @@ class OverlayRenderer {
   // Draws everything added since begin() over the whole frame.
   void draw(int frame_w_px, int frame_h_px);
 
-  // Text width in pixels at this scale (stb_easy_font metrics).
+  // Text width in pixels at this scale (capitals 7 * scale px tall), in the
+  // font the overlay draws with.
   static float text_width_px(const char* text, float scale);
+  // True when the TrueType font was found (false: segment-font fallback).
+  static bool has_truetype_font();
 
  private:
   struct Vertex {
-    float x, y, r, g, b, a;
+    float x, y, r, g, b, a, u, v;  // u < 0: untextured
   };
   void add_line(const HudLine& l, const OverlayColor& c);
   void quad(Eigen::Vector2f p0, Eigen::Vector2f p1, Eigen::Vector2f p2, Eigen::Vector2f p3, const OverlayColor& c);
@@ -42,6 +50,7 @@ class OverlayRenderer {
   GlMesh mesh_;
   std::vector<Vertex> verts_;
   std::vector<char> glyph_buf_;
+  unsigned font_texture_ = 0;  // GL name; 0 without the TrueType font
 };
 
 }  // namespace pheagle

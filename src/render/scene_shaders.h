@@ -133,18 +133,28 @@ void main() {
 inline constexpr const char* kOverlayVs = R"(#version 330 core
 layout(location = 0) in vec2 a_px;
 layout(location = 1) in vec4 a_color;
+layout(location = 2) in vec2 a_uv;
 uniform vec2 u_size_px;
 out vec4 v_color;
+out vec2 v_uv;
 void main() {
   v_color = a_color;
+  v_uv = a_uv;
   gl_Position = vec4(2.0 * a_px.x / u_size_px.x - 1.0, 1.0 - 2.0 * a_px.y / u_size_px.y, 0.0, 1.0);
 }
 )";
 
 inline constexpr const char* kOverlayFs = R"(#version 330 core
+// v_uv.x < 0: a plain quad (lines, segment glyphs); else a TrueType glyph
+// whose coverage is the font atlas's alpha.
 in vec4 v_color;
+in vec2 v_uv;
+uniform sampler2D u_font;
 out vec4 o_color;
-void main() { o_color = v_color; }
+void main() {
+  float coverage = v_uv.x < 0.0 ? 1.0 : texture(u_font, v_uv).a;
+  o_color = vec4(v_color.rgb, v_color.a * coverage);
+}
 )";
 
 }  // namespace pheagle::shaders
