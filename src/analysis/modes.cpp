@@ -270,6 +270,10 @@ FullModes classify_modes(const Eigen::MatrixXd& a, const StateSplit& split) {
       owner[static_cast<size_t>(i)] = who;
     }
   };
+  if (!split.weight.empty() && split.weight.size() != static_cast<size_t>(a.rows())) {
+    throw InputError(SourcePlace{}, "state weights", fmt::format("{} (one per state)", a.rows()),
+                     std::to_string(split.weight.size()));
+  }
   mark(split.longitudinal, 0, "longitudinal");
   mark(split.lateral, 1, "lateral");
 
@@ -296,7 +300,8 @@ FullModes classify_modes(const Eigen::MatrixXd& a, const StateSplit& split) {
     double share[2] = {0.0, 0.0};
     for (Eigen::Index i = 0; i < a.rows(); ++i) {
       const int who = owner[static_cast<size_t>(i)];
-      if (who >= 0) share[who] += std::norm(vec(i, k));
+      const double w = split.weight.empty() ? 1.0 : split.weight[static_cast<size_t>(i)];
+      if (who >= 0) share[who] += std::norm(w * vec(i, k));
     }
     // Roots that live only in ignored states (N, E, psi integrators) are dropped.
     if (std::max(share[0], share[1]) < 1e-12) continue;

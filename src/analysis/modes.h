@@ -85,6 +85,10 @@ ModeSet lateral_modes(const Eigen::MatrixXd& a);
 struct StateSplit {
   std::vector<int> longitudinal;
   std::vector<int> lateral;
+  // Optional, one per state of A: multiplies the state's eigenvector
+  // component before the shares are taken, so states in different units
+  // compare (1/V0 on u, v, w in ft/s makes them angles like alpha and beta).
+  std::vector<double> weight;
 };
 struct FullModes {
   ModeSet longitudinal;

@@ -154,14 +154,14 @@ void Canvas::panel(double x0, double x1, double y0, double y1, Range x, Range y,
   // Log axes get 1-2-5 labels written here: PLplot labels decades only
   // ("10^0", "10^1"), too few for a 0.2..12 rad/s band.
   const std::string xopt = std::string("bcst") + (log_x ? "l" : "") + (x_numbers && !log_x ? "n" : "");
-  // Tick labels no closer than about 2.2 text heights: PLplot's automatic
+  // Tick labels no closer than about 1.5 text heights: PLplot's automatic
   // step crowded short panels ("1.3 1.2 1.1" printed over each other).
   double w_mm = 0, h_mm = 0;
   page_mm(w_mm, h_mm);
   const double panel_h_mm = (y1 - y0) * h_mm;
   PLFLT def_mm = 0, char_mm = 0;
   plgchr(&def_mm, &char_mm);
-  const int max_ticks = std::max(1, static_cast<int>(panel_h_mm / (2.2 * char_mm)));
+  const int max_ticks = std::max(1, static_cast<int>(panel_h_mm / (1.5 * char_mm)));
   plbox(xopt.c_str(), 0.0, 0, "bcnstv", nice_step(y.hi - y.lo, max_ticks), 0);
   if (log_x && x_numbers) {
     for (int decade = static_cast<int>(std::floor(x.lo)); decade <= static_cast<int>(std::ceil(x.hi));

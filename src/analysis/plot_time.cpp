@@ -58,8 +58,12 @@ void plot_time_histories(const TimeHistoryPlot& plot, const std::filesystem::pat
   // One colour per series name across the whole figure, in order of first
   // appearance: by position within a panel, a run changed colour in a panel
   // where another run lacked the signal.
+  // A figure of one series a panel (one run's signals) is one run: one colour.
+  bool one_each = true;
+  for (const auto& panel : plot.panels) one_each = one_each && panel.series.size() == 1;
   std::vector<std::string> names;
-  auto index_of = [&](const std::string& label) {
+  auto index_of = [&](const std::string& label) -> std::size_t {
+    if (one_each) return 0;
     const auto it = std::find(names.begin(), names.end(), label);
     if (it != names.end()) return static_cast<std::size_t>(it - names.begin());
     names.push_back(label);

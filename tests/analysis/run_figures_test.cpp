@@ -85,14 +85,16 @@ TEST(RunFigures, YLabelsStayInsideTheirPanelsAndThePage) {
       for (int y : {0, 1, img.h - 2, img.h - 1}) ASSERT_FALSE(dark(img, x, y)) << "edge row " << y << " col " << x;
     }
     // The label column: left of the tick numbers (x < 4 % of the width).
+    // Rotated text has blank rows between its letters and words (a few px);
+    // labels that ran together (main: "throttle elevator (deg)") were a word
+    // space apart, so a label ends only at 12 blank rows.
     const int band = img.w * 4 / 100;
-    int runs = 0;
-    bool in_run = false;
+    int runs = 0, blank = 1000;
     for (int y = 0; y < img.h; ++y) {
       bool any = false;
       for (int x = 2; x < band && !any; ++x) any = dark(img, x, y);
-      if (any && !in_run) ++runs;
-      in_run = any;
+      if (any && blank >= 12) ++runs;
+      blank = any ? 0 : blank + 1;
     }
     EXPECT_EQ(runs, static_cast<int>(f.plot.panels.size())) << "y labels run together";
     // The whole title, in the SVG's text.

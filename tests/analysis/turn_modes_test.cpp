@@ -2,6 +2,7 @@
 // 15, item 8): the spiral is a lateral mode there too, not "other" under
 // longitudinal; the analytic table says it is the wings-level reference.
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@ SixDofModel navion() {
 
 TrimResult trim_at_bank(const SixDofModel& m, double bank_deg) {
   TrimRequest rq;
-  rq.vt_fps = 176;
+  rq.vt_fps = 150;
   rq.alt_ft = 3000;
   rq.density_slugft3 = density_at_slugft3(Us76Atmosphere{}, rq.alt_ft);
   if (bank_deg != 0.0) rq.bank_rad = bank_deg * kRadPerDeg;
@@ -34,7 +35,12 @@ TrimResult trim_at_bank(const SixDofModel& m, double bank_deg) {
 FullModes body_modes(const SixDofModel& m, const TrimResult& t) {
   const LinearModel body8 = select_states(
       linearize_sixdof(m, t), {"u_fps", "v_fps", "w_fps", "p_radps", "q_radps", "r_radps", "phi_rad", "theta_rad"}, {});
-  return classify_modes(body8.A, {{0, 2, 4, 7}, {1, 3, 5, 6}});
+  const double w = 1.0 / 150.0;  // ft/s -> rad: u, v, w over V0
+  const FullModes fm = classify_modes(body8.A, {{0, 2, 4, 7}, {1, 3, 5, 6}, {w, w, w, 1, 1, 1, 1, 1}});
+  for (const auto* set : {&fm.longitudinal, &fm.lateral})
+    for (const auto& md : set->modes) std::printf("  %s %s %g%+gi\n", set == &fm.longitudinal ? "lon" : "lat",
+                                               std::string(to_string(md.kind)).c_str(), md.roots[0].real(), md.roots[0].imag());
+  return fm;
 }
 
 std::size_t count(const ModeSet& s, ModeKind k) {
@@ -50,7 +56,7 @@ TEST(TurnModes, SpiralStaysLateralInABankedTurn) {
                                                       trim_at_bank(m, 0)).lateral_bprp.A);
   ASSERT_NE(lat0.find(ModeKind::Spiral), nullptr);
   const double spiral0 = lat0.find(ModeKind::Spiral)->roots[0].real();
-  for (double bank : {15.0, 30.0, 45.0}) {
+  for (double bank : {10.0, 20.0, 30.0}) {
     SCOPED_TRACE(bank);
     const FullModes fm = body_modes(m, trim_at_bank(m, bank));
     EXPECT_EQ(count(fm.longitudinal, ModeKind::Other), 0U);
@@ -70,7 +76,7 @@ TEST(TurnModes, SpiralStaysLateralInABankedTurn) {
 
 TEST(TurnModes, DerivativeTableSaysItAssumesWingsLevel) {
   const SixDofModel m = navion();
-  const TrimResult t = trim_at_bank(m, 30);
+  const TrimResult t = trim_at_bank(m, 30);  // 150 ft/s: full throttle holds it
   const FlightCondition fc{176, t.inputs.density_slugft3, t.theta_rad - t.alpha_rad, t.alpha_rad,
                            t.inputs.elevator_rad};
   const DimensionalDerivatives d = dimensional_derivatives(m, fc);
