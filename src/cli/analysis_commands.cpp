@@ -269,7 +269,9 @@ int run_modes(const ModesCmd& a) {
     // held), whose large eigenvector components would hide the spiral.
     const LinearModel body8 = select_states(
         full, {"u_fps", "v_fps", "w_fps", "p_radps", "q_radps", "r_radps", "phi_rad", "theta_rad"}, {});
-    const StateSplit split{{0, 2, 4, 7}, {1, 3, 5, 6}};  // [u w q theta], [v p r phi]
+    // [u w q theta], [v p r phi]; velocities over V0 so they compare as angles.
+    const double per_v0 = 1.0 / std::hypot(t.state[rb::kU], t.state[rb::kW]);
+    const StateSplit split{{0, 2, 4, 7}, {1, 3, 5, 6}, {per_v0, per_v0, per_v0, 1, 1, 1, 1, 1}};
     const FullModes fm = classify_modes(body8.A, split);
     const Partitions p = partition_sixdof(full, t);
     // n/alpha = -Z_alpha / g = -V0 Zw / g (g per rad).
