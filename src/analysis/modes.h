@@ -88,7 +88,7 @@ struct StateSplit {
   // Optional, one per state of A: multiplies the state's eigenvector
   // component before the shares are taken, so states in different units
   // compare (1/V0 on u, v, w in ft/s makes them angles like alpha and beta).
-  std::vector<double> weight;
+  std::vector<double> weight = {};
 };
 struct FullModes {
   ModeSet longitudinal;

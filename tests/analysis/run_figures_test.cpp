@@ -84,16 +84,17 @@ TEST(RunFigures, YLabelsStayInsideTheirPanelsAndThePage) {
     for (int x = 0; x < img.w; ++x) {
       for (int y : {0, 1, img.h - 2, img.h - 1}) ASSERT_FALSE(dark(img, x, y)) << "edge row " << y << " col " << x;
     }
-    // The label column: left of the tick numbers (x < 4 % of the width).
-    // Rotated text has blank rows between its letters and words (a few px);
+    // The label column: left of the tick numbers (x < 4 % of the width),
+    // over the panels (below the title: 9 % of the height from the top).
+    // Rotated text has blank rows between its words (about 13 px here);
     // labels that ran together (main: "throttle elevator (deg)") were a word
-    // space apart, so a label ends only at 12 blank rows.
+    // space apart, so a label ends only at 20 blank rows (panels are 39 apart).
     const int band = img.w * 4 / 100;
     int runs = 0, blank = 1000;
-    for (int y = 0; y < img.h; ++y) {
+    for (int y = img.h * 9 / 100; y < img.h; ++y) {
       bool any = false;
       for (int x = 2; x < band && !any; ++x) any = dark(img, x, y);
-      if (any && blank >= 12) ++runs;
+      if (any && blank >= 20) ++runs;
       blank = any ? 0 : blank + 1;
     }
     EXPECT_EQ(runs, static_cast<int>(f.plot.panels.size())) << "y labels run together";

@@ -2,7 +2,6 @@
 // 15, item 8): the spiral is a lateral mode there too, not "other" under
 // longitudinal; the analytic table says it is the wings-level reference.
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -37,9 +36,6 @@ FullModes body_modes(const SixDofModel& m, const TrimResult& t) {
       linearize_sixdof(m, t), {"u_fps", "v_fps", "w_fps", "p_radps", "q_radps", "r_radps", "phi_rad", "theta_rad"}, {});
   const double w = 1.0 / 150.0;  // ft/s -> rad: u, v, w over V0
   const FullModes fm = classify_modes(body8.A, {{0, 2, 4, 7}, {1, 3, 5, 6}, {w, w, w, 1, 1, 1, 1, 1}});
-  for (const auto* set : {&fm.longitudinal, &fm.lateral})
-    for (const auto& md : set->modes) std::printf("  %s %s %g%+gi\n", set == &fm.longitudinal ? "lon" : "lat",
-                                               std::string(to_string(md.kind)).c_str(), md.roots[0].real(), md.roots[0].imag());
   return fm;
 }
 
