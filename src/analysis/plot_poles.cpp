@@ -65,17 +65,19 @@ void plot_pole_map(const PoleMapPlot& plot, const std::filesystem::path& file, P
   canvas.line({0.0, 0.0}, {yr.lo, yr.hi}, plotting::kInk, 1, 1.0);
   // Constant-damping rays: s = r (-zeta +- j sqrt(1 - zeta^2)).
   const double reach = std::hypot(std::min(xr.lo, 0.0), ymax);
-  for (double zeta : plot.damping_lines) {
+  for (std::size_t i = 0; i < plot.damping_lines.size(); ++i) {
+    const double zeta = plot.damping_lines[i];
     if (!(zeta > 0.0 && zeta < 1.0)) continue;
     const double c = -zeta * reach, s = std::sqrt(1.0 - zeta * zeta) * reach;
     canvas.line({0.0, c}, {0.0, s}, plotting::kGrid, 3, 1.2);
     canvas.line({0.0, c}, {0.0, -s}, plotting::kGrid, 3, 1.2);
-    // Named where the upper ray leaves the window (an unlabelled fan of rays
-    // does not say which damping is which).
-    double f = 0.9;
-    if (c < 0.0 && xr.lo < 0.0) f = std::min(f, 0.9 * xr.lo / c);
-    if (s > 0.0) f = std::min(f, 0.9 * yr.hi / s);
-    canvas.text(c * f, s * f, fmt::format("ζ = {:g}", zeta), plotting::kInk, 0.0, 0.6);
+    // Named inside the window, each at its own height so that rays close
+    // together near the imaginary axis do not print over each other (an
+    // unlabelled fan of rays does not say which damping is which).
+    double f = 0.92 - 0.14 * static_cast<double>(i);
+    if (c < 0.0 && xr.lo < 0.0) f = std::min(f, (0.92 - 0.14 * static_cast<double>(i)) * xr.lo / c);
+    if (s > 0.0) f = std::min(f, (0.92 - 0.14 * static_cast<double>(i)) * yr.hi / s);
+    canvas.text(c * f, s * f, fmt::format("ζ = {:g} ", zeta), plotting::kInk, 1.0, 0.6);
   }
   std::vector<Canvas::LegendEntry> legend;
   std::size_t colour = 0;

@@ -294,9 +294,10 @@ int run_modes(const ModesCmd& a) {
     j["handling_qualities"] = hq;
     if (!a.plot.empty()) {
       const std::string at = fmt::format("{:.4g} ft/s, {:.4g} ft", v0, -t.state[rb::kDown]);
-      const std::string stem = fs::path(a.s.scenario).stem().string();
-      write_pole_map(a.plot, "poles_longitudinal", pole_map(stem + ": longitudinal, " + at, fm.longitudinal));
-      write_pole_map(a.plot, "poles_lateral", pole_map(stem + ": lateral, " + at, fm.lateral));
+      // Titled by the scenario (what a class reads), not its file name.
+      const std::string name = sc.title.empty() ? fs::path(a.s.scenario).stem().string() : sc.title;
+      write_pole_map(a.plot, "poles_longitudinal", pole_map(name + " | longitudinal modes, " + at, fm.longitudinal));
+      write_pole_map(a.plot, "poles_lateral", pole_map(name + " | lateral modes, " + at, fm.lateral));
     }
   } else {
     Simulation sim(std::move(sc.diagram), sc.solver);
