@@ -111,6 +111,7 @@ DirectorReport FlightDirector::run(FlightRequest first, const std::atomic<int>& 
     if (wo.hud.empty()) wo.hud = d.hud;
     if (wo.width_px <= 0) wo.width_px = d.width_px;
     if (wo.height_px <= 0) wo.height_px = d.height_px;
+    if (wo.aircraft_model.empty()) wo.aircraft_model = d.model;  // the scenario's aircraft
     if (wo.screenshot_dir.empty() || wo.screenshot_dir == ".") wo.screenshot_dir = f->out.string();
     if (wo.title.empty() || wo.title == "PhEagle: fly") wo.title = "PhEagle: " + f->scenario.title;
     wo.flight = info_for(*f);
