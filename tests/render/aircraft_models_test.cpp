@@ -26,7 +26,9 @@ TEST(AircraftModels, NavionHasItsPublishedSizeALowWingAndTricycleGear) {
   // Gear: the lowest points are the tires at the gear file's contact depth.
   float z_max = -1e9f;
   for (const LitVertex& v : m.triangles) {
-    if (std::abs(v.pos[1]) > 10.0f) EXPECT_GT(v.pos[2], -1.0f) << "wing above the fuselage at y " << v.pos[1];
+    if (std::abs(v.pos[1]) > 10.0f) {
+      EXPECT_GT(v.pos[2], -1.0f) << "wing above the fuselage at y " << v.pos[1];
+    }
     z_max = std::max(z_max, v.pos[2]);
   }
   EXPECT_NEAR(z_max, 4.2, 0.05);  // aircraft/navion_gear.toml: tire contact 4.2 ft below the c.g.
@@ -36,8 +38,11 @@ TEST(AircraftModels, HelicopterHasARotorNotAWing) {
   const AircraftModel m = load_aircraft_model(kAircraftDir + "helicopter.obj");
   EXPECT_NEAR(m.span_ft, 42.0, 1.0);  // the rotor disc (Lynx: 42 ft)
   // Everything wider than the skids is rotor, above the pod (z < -3 ft).
-  for (const LitVertex& v : m.triangles)
-    if (std::abs(v.pos[1]) > 5.0f) EXPECT_LT(v.pos[2], -3.0f) << "at y " << v.pos[1];
+  for (const LitVertex& v : m.triangles) {
+    if (std::abs(v.pos[1]) > 5.0f) {
+      EXPECT_LT(v.pos[2], -3.0f) << "at y " << v.pos[1];
+    }
+  }
 }
 
 TEST(AircraftModels, ScenariosPickTheModelOfTheirAircraft) {
