@@ -62,7 +62,7 @@ class Mesh:
         ring = lambda x: [(x, cy - hy, cz - hz), (x, cy + hy, cz - hz), (x, cy + hy, cz + hz), (x, cy - hy, cz + hz)]
         self.loft([ring(cx + hx), ring(cx - hx)], colour)
 
-    def wheel(self, centre, radius, width, colour, n=10):
+    def wheel(self, centre, radius, width, colour, n=12):  # n % 4 == 0: a vertex touches the ground
         cx, cy, cz = centre
         ring = lambda y: [(cx + radius * math.cos(2 * math.pi * k / n), y, cz + radius * math.sin(2 * math.pi * k / n))
                           for k in range(n)]
@@ -120,11 +120,11 @@ PROP = (0.15, 0.15, 0.15)
 
 def navion():
     m = Mesh()
-    # Fuselage: cowl behind the spinner at x 8.6, cabin, tail cone to x -18.6
-    # (length 27.3 ft with the spinner).
+    # Fuselage: cowl behind the spinner at x 8.6, cabin, tail cone to x -17.2;
+    # spinner tip at 10.1: length 27.3 ft.
     stations = [  # x, centre z, half width, half height
         (8.6, 0.25, 1.05, 1.05), (7.5, 0.15, 1.55, 1.55), (5.0, 0.0, 1.95, 1.85), (1.0, -0.1, 2.05, 2.0),
-        (-3.0, -0.1, 1.85, 1.8), (-8.0, -0.3, 1.25, 1.3), (-13.0, -0.5, 0.75, 0.85), (-18.2, -0.6, 0.25, 0.35)]
+        (-3.0, -0.1, 1.85, 1.8), (-8.0, -0.3, 1.25, 1.3), (-12.5, -0.5, 0.75, 0.85), (-17.2, -0.6, 0.25, 0.35)]
     m.loft([ellipse_ring(x, cz, ry, rz) for x, cz, ry, rz in stations], CREAM)
     # Red trim stripe along the side: a thin band just outside the skin.
     for side in (-1, 1):
@@ -147,8 +147,8 @@ def navion():
         m.surface((1.5, side * 16.7, tip_z, 4.4, "y"), (1.2, side * 16.9, tip_z - 0.05, 3.6, "y"), RED)
     # Horizontal tail (span 13 ft) and fin to 8.5 ft above the ground (z -4.3).
     for side in (-1, 1):
-        m.surface((-14.0, side * 0.4, -0.5, 4.2, "y"), (-15.4, side * 6.5, -0.55, 2.6, "y"), CREAM)
-    m.surface((-12.6, 0.0, -0.9, 5.8, "z"), (-15.6, 0.0, -4.3, 2.8, "z"), RED)
+        m.surface((-13.0, side * 0.4, -0.5, 4.2, "y"), (-14.6, side * 6.5, -0.55, 2.6, "y"), CREAM)
+    m.surface((-11.4, 0.0, -0.9, 5.8, "z"), (-14.4, 0.0, -4.3, 2.8, "z"), RED)
     # Spinner and a two-blade 88 in propeller in the y-z plane at x 9.6.
     spinner = [ellipse_ring(x, 0.25, r, r, 10) for x, r in [(8.6, 0.95), (9.4, 0.7), (10.1, 0.3)]]
     m.loft(spinner, RED, cap_start=False)
@@ -191,7 +191,7 @@ def helicopter():
     m.wheel((0.5, 0.0, -4.1), 0.7, 0.5, GREY, 8)  # hub: a short drum (axis y, low-poly)
     r = 21.0
     for k in range(4):
-        ang = math.radians(45 + 90 * k)
+        ang = math.radians(90 * k)  # blades along x and y: the disc spans 42 ft
         c, s = math.cos(ang), math.sin(ang)
         # Blade: 1.2 ft chord plate from the hub to the tip, drooping a little.
         pts = [(0.5 + 0.6 * c - 0.6 * s, 0.6 * s + 0.6 * c, -4.15), (0.5 + 0.6 * c + 0.6 * s, 0.6 * s - 0.6 * c, -4.15),

@@ -22,15 +22,19 @@ TEST(AircraftModels, NavionHasItsPublishedSizeALowWingAndTricycleGear) {
   EXPECT_LE(triangles, 5000U);
   EXPECT_NEAR(m.span_ft, 33.4, 0.5);    // the SAD's span (plus the wing-tip caps)
   EXPECT_NEAR(m.length_ft, 27.3, 0.8);  // Navion A: 27 ft 3 in
-  // Low wing: the outer wing (|y| > 10 ft) lies below the c.g. (z down > 0).
-  // Gear: the lowest points are the tires at the gear file's contact depth.
-  float z_max = -1e9f;
+  // Low wing: where it leaves the fuselage (|y| 2.5 to 6 ft, beside the
+  // cabin whose top is near z -2.9) the wing lies below the c.g. (z down > 0);
+  // dihedral lifts the tips. Gear: the lowest points are the tires.
+  float z_max = -1e9f, z_top = 1e9f;
   for (const LitVertex& v : m.triangles) {
-    if (std::abs(v.pos[1]) > 10.0f) {
-      EXPECT_GT(v.pos[2], -1.0f) << "wing above the fuselage at y " << v.pos[1];
+    const float y = std::abs(v.pos[1]);
+    if (y > 2.5f && y < 6.0f && v.pos[2] < 3.0f && v.pos[0] > -4.0f && v.pos[0] < 4.0f) {
+      EXPECT_GT(v.pos[2], 0.0f) << "wing above the c.g. at y " << v.pos[1];
     }
     z_max = std::max(z_max, v.pos[2]);
+    z_top = std::min(z_top, v.pos[2]);
   }
+  EXPECT_NEAR(z_top, -4.3, 0.1);  // the fin top, 8.5 ft above the ground
   EXPECT_NEAR(z_max, 4.2, 0.05);  // aircraft/navion_gear.toml: tire contact 4.2 ft below the c.g.
 }
 
