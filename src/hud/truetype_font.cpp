@@ -4,15 +4,11 @@
 #include <fstream>
 #include <iterator>
 
+// stb is a SYSTEM include of pheagle_render (cmake/render_deps.cmake): its
+// implementation compiles here without our warning flags applying.
 #define STB_TRUETYPE_IMPLEMENTATION
 #define STBTT_STATIC
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wsign-conversion"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wshadow"
 #include <stb_truetype.h>
-#pragma GCC diagnostic pop
 
 namespace pheagle {
 

@@ -198,6 +198,29 @@ TEST(AnalysisCli, SweepAndIdentifyRecoverTheC172) {
   EXPECT_NEAR(m2["zeta"].get<double>(), 0.68852, 0.02 * 0.68852);
 }
 
+// Issue 15 item 7: the default amplitude is a degree of elevator (it was 1 rad),
+// options take units, and a poor fit is called so with CIFER's J > 100 rule.
+TEST(AnalysisCli, SweepDefaultsUnitsAndPoorFitWarning) {
+  const fs::path d = temp_dir("sweep_units");
+  Result r = run("sweep " + scenario("c172_pitch_sweep.toml") + " --output pitch.y --out " + (d / "a").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NEAR(read_json(d / "a" / "identify.json")["sweep"]["amplitude"].get<double>(), M_PI / 180.0, 1e-12);
+  EXPECT_EQ(r.output.find("unacceptable"), std::string::npos) << r.output;  // a good second-order fit
+  r = run("sweep " + scenario("c172_pitch_sweep.toml") +
+          " --output pitch.y --amplitude '0.5 deg' --w1 '1.9 Hz' --duration '1 min' --fit first --out " +
+          (d / "b").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const nlohmann::json j = read_json(d / "b" / "identify.json");
+  EXPECT_NEAR(j["sweep"]["amplitude"].get<double>(), 0.5 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(j["sweep"]["w1_radps"].get<double>(), 1.9 * 2.0 * M_PI, 1e-9);
+  EXPECT_NEAR(j["sweep"]["duration_s"].get<double>(), 60.0, 1e-12);
+  EXPECT_GT(j["fit"]["cost"].get<double>(), 100.0);  // a first-order model of a second-order system
+  EXPECT_NE(r.output.find("unacceptable by CIFER's usual rule"), std::string::npos) << r.output;
+  r = run("sweep " + scenario("c172_pitch_sweep.toml") + " --output pitch.y --amplitude '2 ft'");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--amplitude"), std::string::npos) << r.output;
+}
+
 TEST(AnalysisCli, RunPlotDrawsTheStandardFigures) {
   const fs::path d = temp_dir("plot");
   const Result r = run("run " + scenario("navion_elevator_step.toml") + " --set sim.duration_s=3 --plot -q --out " +

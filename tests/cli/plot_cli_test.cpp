@@ -26,6 +26,7 @@
 #pragma GCC diagnostic pop
 
 #include "support/run_pheagle.h"
+#include "support/svg_text.h"
 
 namespace {
 
@@ -67,38 +68,9 @@ void expect_png(const fs::path& file, int w, int h, std::size_t series) {
   EXPECT_GT(colours.size(), 2 + series) << file;
 }
 
-// The text of each <text> element, ASCII character references decoded.
-std::vector<std::string> svg_texts(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string svg = ss.str();
-  std::vector<std::string> out;
-  const std::regex text_re("<text[^>]*>([\\s\\S]*?)</text>");
-  const std::regex tag_re("<[^>]*>");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), text_re); it != std::sregex_iterator(); ++it) {
-    const std::string inner = std::regex_replace((*it)[1].str(), tag_re, "");
-    std::string decoded;
-    for (std::size_t i = 0; i < inner.size(); ++i) {
-      if (inner.compare(i, 3, "&#x") == 0) {
-        const auto end = inner.find(';', i);
-        const unsigned long cp = std::stoul(inner.substr(i + 3, end - i - 3), nullptr, 16);
-        decoded += cp < 0x80 ? static_cast<char>(cp) : '?';
-        i = end;
-      } else {
-        decoded += inner[i];
-      }
-    }
-    out.push_back(decoded);
-  }
-  return out;
-}
+using pheagle::testing::has_text;
+using pheagle::testing::svg_texts;
 
-bool has_text(const std::vector<std::string>& texts, const std::string& s) {
-  for (const auto& t : texts)
-    if (t.find(s) != std::string::npos) return true;
-  return false;
-}
 bool has_exact(const std::vector<std::string>& texts, const std::string& s) {
   for (const auto& t : texts)
     if (t == s) return true;
