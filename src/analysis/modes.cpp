@@ -284,8 +284,10 @@ FullModes classify_modes(const Eigen::MatrixXd& a, const StateSplit& split) {
   // Each root (a pair as one unit) with the longitudinal fraction of its
   // eigenvector. A set gets as many roots as it has states: in a turn the
   // spiral's eigenvector leans on theta and q (the bank couples heading into
-  // pitch attitude), so a "larger share" rule gave it to the longitudinal set,
-  // where it showed as "other"; ranking by fraction keeps 4 + 4 for 4 + 4 states.
+  // pitch attitude) and on u, w in ft/s, so a "larger share" rule gave it to
+  // the longitudinal set, where it showed as "other". Weighted shares
+  // (StateSplit::weight: velocities as angles) ranked, and the count, keep
+  // 4 + 4 roots for 4 + 4 states.
   struct Owned {
     Roots roots;
     double lon_fraction;

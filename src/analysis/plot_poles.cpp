@@ -74,9 +74,10 @@ void plot_pole_map(const PoleMapPlot& plot, const std::filesystem::path& file, P
     // Named inside the window, each at its own height so that rays close
     // together near the imaginary axis do not print over each other (an
     // unlabelled fan of rays does not say which damping is which).
-    double f = 0.92 - 0.14 * static_cast<double>(i);
-    if (c < 0.0 && xr.lo < 0.0) f = std::min(f, (0.92 - 0.14 * static_cast<double>(i)) * xr.lo / c);
-    if (s > 0.0) f = std::min(f, (0.92 - 0.14 * static_cast<double>(i)) * yr.hi / s);
+    const double at = 0.92 - 0.14 * static_cast<double>(i);  // fraction of the window
+    double f = at;
+    if (c < 0.0 && xr.lo < 0.0) f = std::min(f, at * xr.lo / c);
+    if (s > 0.0) f = std::min(f, at * yr.hi / s);
     canvas.text(c * f, s * f, fmt::format("ζ = {:g} ", zeta), plotting::kInk, 1.0, 0.6);
   }
   std::vector<Canvas::LegendEntry> legend;
