@@ -481,8 +481,9 @@ int run_sweep(const SweepCmd& a) {
   std::string port = out_sig.rfind("aircraft.", 0) == 0 ? out_sig.substr(9) : out_sig;
   for (char& ch : port)
     if (ch == '.' || ch == '[' || ch == ']') ch = '_';
-  write_identification(out, fs::path(a.s.scenario).stem().string(), a.control, port, u, y, sweep.dt_s, id, opt,
-                       &sweep);
+  // Titled by the scenario (what a class reads), not its file name.
+  const std::string title = sc.title.empty() ? fs::path(a.s.scenario).stem().string() : sc.title;
+  write_identification(out, title, a.control, port, u, y, sweep.dt_s, id, opt, &sweep);
   return 0;
 }
 
