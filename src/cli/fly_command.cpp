@@ -14,8 +14,10 @@
 #include <thread>
 
 #include "app/flight_assembly.h"
+#include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "io/joystick_source.h"
+#include "sim/data_dir.h"
 #include "sim/stop_request.h"
 
 #ifdef PHEAGLE_HAVE_RENDER
@@ -49,7 +51,7 @@ bool have_display() {
 }
 
 std::string default_fly_scenario() {
-  return (std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / "fly_navion.toml").string();
+  return (find_data_dir().path / "scenarios" / "fly_navion.toml").string();
 }
 
 std::string report(const FlightStats& s) {
@@ -148,6 +150,7 @@ int fly(const FlyArgs& a) {
   o.fps = a.fps;
   o.views = a.view.empty() ? sc.display.views : a.view;
   o.hud = a.hud.empty() ? sc.display.hud : a.hud;
+  o.aircraft_model = sc.display.model;
   o.width_px = a.width_px > 0 ? a.width_px : sc.display.width_px;
   o.height_px = a.height_px > 0 ? a.height_px : sc.display.height_px;
   auto frames = std::make_unique<OffscreenObserver>(sim.diagram(), sc.vehicle, o);
@@ -175,7 +178,7 @@ int fly(const FlyArgs& a) {
 void add_fly_command(CLI::App& app, std::function<int()>& action) {
   auto a = std::make_shared<FlyArgs>();
   auto* c = app.add_subcommand("fly", "Fly in real time from a joystick or the keyboard, in a window (default: the Navion at 5000 ft)");
-  c->add_option("scenario", a->scenario, "Scenario file (default scenarios/fly_navion.toml)")->check(CLI::ExistingFile);
+  c->add_option("scenario", a->scenario, "Scenario file (default scenarios/fly_navion.toml)")->transform(data_file("scenarios", "scenario file"));
   c->add_option("--out", a->out_dir, "Output folder (default runs/<scenario name>): run.csv, screenshots, frames");
   c->add_option("--set", a->sets, "Override a scenario key, e.g. --set trim.alt_ft=1000");
   c->add_option("--view", a->view, "View: front, chase, tower, left, right (V cycles them in the window)");

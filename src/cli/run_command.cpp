@@ -8,6 +8,7 @@
 #include <fstream>
 #include <spdlog/spdlog.h>
 
+#include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "io/csv_recorder.h"
 #include "app/scenario_recording.h"
@@ -16,6 +17,7 @@
 #include "sim/snapshot_source.h"
 #include "sim/stop_request.h"
 #ifdef PHEAGLE_HAVE_RENDER
+#include "render/video_pipe.h"
 #include "view/offscreen_observer.h"
 #include "view/offscreen_run.h"
 #include "render/view_presets.h"
@@ -24,7 +26,7 @@
 namespace pheagle::cli {
 
 // The standard figures of a run (cli/analysis_commands.cpp).
-int write_run_plots(const std::filesystem::path& csv, const std::filesystem::path& out_dir);
+int write_run_plots(const std::filesystem::path& csv, const std::filesystem::path& out_dir, const std::string& title);
 
 namespace {
 
@@ -37,6 +39,7 @@ struct RunArgs {
   bool explain = false;
   bool quiet = false;
   bool plot = false;
+  bool debug_line = false;
   // Display options: empty / 0 = the scenario's [display] settings.
   std::string frames_dir, video, view, hud;
   double fps = 0;
@@ -44,6 +47,15 @@ struct RunArgs {
 };
 
 int run_scenario(const RunArgs& a) {
+#ifdef PHEAGLE_HAVE_RENDER
+  // Checked before flying: a class should not wait out a whole run to learn
+  // that the video cannot be written.
+  if (!a.video.empty() && find_on_path("ffmpeg").empty()) {
+    throw InputError(SourcePlace{"--video", 0, 0}, "video encoder for " + a.video,
+                     "ffmpeg on the PATH (apt-get install ffmpeg); PNG frames need none (--frames DIR)",
+                     "no ffmpeg");
+  }
+#endif
   std::vector<ScenarioOverride> overrides;
   for (const auto& s : a.sets) overrides.push_back(parse_override(s));
   Scenario sc = load_scenario(a.scenario, overrides);
@@ -84,8 +96,10 @@ int run_scenario(const RunArgs& a) {
     o.fps = a.fps > 0 ? a.fps : sc.display.fps;
     o.views = a.view.empty() ? sc.display.views : a.view;
     o.hud = a.hud.empty() ? sc.display.hud : a.hud;
+    o.aircraft_model = sc.display.model;
     o.width_px = a.width_px > 0 ? a.width_px : sc.display.width_px;
     o.height_px = a.height_px > 0 ? a.height_px : sc.display.height_px;
+    o.debug_line = a.debug_line;
     for (const auto& cv : sc.display.custom_views) {
       ViewConfig v = view_preset(cv.base);
       v.name = cv.name;
@@ -120,7 +134,7 @@ int run_scenario(const RunArgs& a) {
                                a.video.empty() ? "" : " and " + a.video);
   }
 #endif
-  if (a.plot && recorder) write_run_plots(recorder->path(), out);
+  if (a.plot && recorder) write_run_plots(recorder->path(), out, sc.title);
   if (r.frozen) {
     spdlog::error("the simulation froze at t = {:.3f} s: {} became NaN or infinite (the recording holds every row before)",
                   sim.time_s(), sim.frozen_reason());
@@ -137,7 +151,7 @@ void add_run_command(CLI::App& app, std::function<int()>& action) {
   auto* run = app.add_subcommand("run", "Fly a scenario (batch by default) and record it");
   run->add_option("scenario", args->scenario, "Scenario file (TOML), e.g. scenarios/navion_elevator_step.toml")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(data_file("scenarios", "scenario file"));
   run->add_option("--out", args->out_dir, "Output folder (default runs/<scenario name>); writes run.csv and scenario.toml");
   run->add_option("--set", args->sets, "Override a scenario key, e.g. --set sim.dt_s=0.005 --set 'inputs.elevator.amplitude=-3 deg'");
   run->add_flag("--realtime", args->realtime, "Pace to the wall clock (absolute deadlines) and report timing");
@@ -149,6 +163,8 @@ void add_run_command(CLI::App& app, std::function<int()>& action) {
   run->add_option("--video", args->video, "Write an MP4 of the view (needs ffmpeg)");
   run->add_option("--fps", args->fps, "Frames per second of simulated time (default: the scenario's [display] fps, 30)")->check(CLI::Range(1.0, 240.0));
   run->add_option("--view", args->view, "front, left, right, chase, tower, or several joined with + (default: [display] views)");
+  run->add_flag("--debug-line", args->debug_line,
+                "Stamp frame time, fps and step on each --frames/--video frame (off by default; the live panel shows it)");
   run->add_option("--hud", args->hud, "HUD layout: full, minimal, none")->check(CLI::IsMember({"full", "minimal", "none"}));
   run->add_option("--width", args->width_px, "Width of each view, px")->check(CLI::Range(64, 4096));
   run->add_option("--height", args->height_px, "Height of each view, px")->check(CLI::Range(64, 4096));
