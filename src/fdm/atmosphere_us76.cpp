@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "sim/finite_cast.h"
 #include "sim/input_error.h"
 
 namespace pheagle {
@@ -35,9 +37,10 @@ double layer_pressure(double p_b, double t_b, double lapse, double dh) {
 double geopotential_from_geometric_m(double h_m) { return kR0 * h_m / (kR0 + h_m); }
 
 double us76_molecular_weight_ratio(double h_m) {
+  if (std::isnan(h_m)) return h_m;
   if (h_m <= 80000.0) return 1.0;
   const double s = std::min((h_m - 80000.0) / 500.0, 12.0);
-  const int i = std::min(static_cast<int>(s), 11);
+  const int i = clamped_int(s, 0, 11, 11);
   const double f = s - i;
   return kMRatio[i] + f * (kMRatio[i + 1] - kMRatio[i]);
 }
@@ -56,6 +59,12 @@ Us76Atmosphere::Us76Atmosphere(double sea_level_temperature_K, double sea_level_
 }
 
 AtmosphereSample Us76Atmosphere::at_geometric_m(double altitude_m) const {
+  // A NaN altitude (a diverged state) has no air: NaN out, so the run's
+  // non-finite check names it, instead of a layer picked from garbage.
+  if (std::isnan(altitude_m)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return AtmosphereSample{nan, nan, nan, nan};
+  }
   const double h = std::clamp(altitude_m, kMinAltitude_m, kMaxAltitude_m);
   const double H = geopotential_from_geometric_m(h);
   int b = kLayers - 1;
