@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The tests: set up, build, run every test (under a virtual X server, so the
 # SDL2 window tests run on headless machines), then the core tests again in a
-# debug build with AddressSanitizer and UBSan.
+# debug build with AddressSanitizer and UBSan, then a fuzz smoke of every
+# input format (scripts/fuzz.sh --smoke).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh" "$root/build"
@@ -25,4 +26,10 @@ if [ "${PHEAGLE_SKIP_SANITIZE:-0}" != 1 ]; then
   cmake --build "$asan" -j "$jobs" --target sim_tests fdm_tests control_tests sources_tests io_tests
   export ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp"
   run_ctest "$asan" -L "sim|fdm|control|sources|io"
+fi
+if [ "${PHEAGLE_SKIP_FUZZ:-0}" != 1 ]; then
+  # A bounded libFuzzer smoke of every input format (a few thousand runs
+  # each, at most ~20 s per harness); skipped with a message without clang.
+  # Long campaigns: scripts/fuzz.sh.
+  "$root/scripts/fuzz.sh" --smoke
 fi

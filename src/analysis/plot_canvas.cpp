@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/finite_cast.h"
 #include "sim/input_error.h"
 
 namespace pheagle::analysis::plotting {
@@ -62,6 +63,11 @@ Range range_of(const std::vector<const std::vector<double>*>& data, double pad) 
     }
   }
   if (!std::isfinite(lo)) return {-1.0, 1.0};
+  // A diverged run spans -1e308..1e308: hi - lo would overflow to inf and
+  // PLplot's world-to-device scale with it. Held to a span that stays finite.
+  constexpr double kMaxMagnitude = 1e300;
+  lo = std::clamp(lo, -kMaxMagnitude, kMaxMagnitude);
+  hi = std::clamp(hi, -kMaxMagnitude, kMaxMagnitude);
   if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) return {lo - 1.0, hi + 1.0};
   const double span = hi - lo;
   return {lo - pad * span, hi + pad * span};
@@ -123,8 +129,10 @@ void Canvas::panel(double x0, double x1, double y0, double y1, Range x, Range y,
   const std::string xopt = std::string("bcst") + (log_x ? "l" : "") + (x_numbers && !log_x ? "n" : "");
   plbox(xopt.c_str(), 0.0, 0, "bcnstv", 0.0, 0);
   if (log_x && x_numbers) {
-    for (int decade = static_cast<int>(std::floor(x.lo)); decade <= static_cast<int>(std::ceil(x.hi));
-         ++decade) {
+    // Decades of a double's range only: a NaN or infinite axis end draws no labels.
+    const int first_decade = clamped_int(std::floor(x.lo), -330, 330, 1);
+    const int last_decade = clamped_int(std::ceil(x.hi), -330, 330, 0);
+    for (int decade = first_decade; decade <= last_decade; ++decade) {
       for (double m : {1.0, 2.0, 5.0}) {
         const double v = m * std::pow(10.0, decade);
         const double pos = (std::log10(v) - x.lo) / (x.hi - x.lo);

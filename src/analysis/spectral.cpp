@@ -43,6 +43,7 @@ std::vector<double> hann(std::size_t n) {
 template <typename T>
 T at(const std::vector<T>& v, double dw, double w) {
   const double pos = w / dw;
+  if (!(pos >= 0.0 && pos < static_cast<double>(v.size()))) return pos < 0.0 ? v.front() : v.back();  // NaN: the end
   const auto i = static_cast<std::size_t>(std::floor(pos));
   if (i + 1 >= v.size()) return v.back();
   const double f = pos - static_cast<double>(i);
@@ -121,8 +122,11 @@ std::vector<double> log_grid(double lo, double hi, std::size_t n) {
 Spectra welch_spectra(const std::vector<double>& x, const std::vector<double>& y, double dt_s,
                       const WelchOptions& options) {
   check_records(x, y, dt_s);
-  const auto seg = static_cast<std::size_t>(std::llround(options.window_s / dt_s));
-  if (seg < 8 || seg > x.size()) {
+  // Compared as a double first: a window of 1e300 s is no size_t.
+  const double seg_samples = std::round(options.window_s / dt_s);
+  const bool seg_ok = seg_samples >= 8 && seg_samples <= static_cast<double>(x.size());
+  const auto seg = seg_ok ? static_cast<std::size_t>(seg_samples) : 0;
+  if (!seg_ok) {
     throw InputError(SourcePlace{}, "spectral window s",
                      fmt::format("between {} and {} s (8 samples .. the record)", 8 * dt_s,
                                  static_cast<double>(x.size()) * dt_s),

@@ -38,6 +38,9 @@ void SweepDefinition::validate() const {
                      fmt::format("{}", w1_radps));
   }
   if (!std::isfinite(amplitude)) bad("sweep amplitude", "a finite number", amplitude);
+  // The sample count must be an index: 1e8 samples is 800 MB per signal.
+  if (!((lead_in_s + duration_s + lead_out_s) / dt_s <= 1e8))
+    bad("sweep length / dt", "at most 1e8 samples", (lead_in_s + duration_s + lead_out_s) / dt_s);
   if (!(lead_in_s >= 0.0)) bad("sweep lead-in s", "0 or more", lead_in_s);
   if (!(lead_out_s >= 0.0)) bad("sweep lead-out s", "0 or more", lead_out_s);
 }

@@ -402,7 +402,7 @@ int run_sweep(const SweepCmd& a) {
   Scenario sc = load(s, wants_trim(a.s));
   const double dt = sc.dt_s;
   const double ratio = a.sweep.dt_s / dt;
-  const long every = std::lround(ratio);
+  const long every = std::fabs(ratio) < 1e9 ? std::lround(ratio) : 0;  // NaN and huge: refused below
   if (every < 1 || std::abs(ratio - static_cast<double>(every)) > 1e-9)
     throw InputError(SourcePlace{"--dt", 0, 0}, "sweep sample interval",
                      fmt::format("a multiple of the scenario's step {:g} s", dt), fmt::format("{:g} s", a.sweep.dt_s));
@@ -501,7 +501,7 @@ std::vector<double> parse_gains(const std::string& text) {
     }
     if (used != parts[size_t(i)].size() || !std::isfinite(v[i])) throw bad();
   }
-  const long n = std::lround(v[2]);
+  const long n = std::fabs(v[2]) <= 100000 ? std::lround(v[2]) : 0;  // beyond: refused below, not converted
   if (v[2] != double(n) || n < 2 || n > 100000 || v[0] == v[1]) throw bad();
   std::vector<double> g(static_cast<size_t>(n));
   for (long i = 0; i < n; ++i) g[size_t(i)] = v[0] + (v[1] - v[0]) * double(i) / double(n - 1);

@@ -17,6 +17,8 @@
 #include "io/joystick_source.h"
 #include "io/scenario_recording.h"
 #include "io/switchable_recorder.h"
+#include "sim/exit_codes.h"
+#include "sim/output_path.h"
 #include "sim/flight_session.h"
 #include "sim/scenario.h"
 #include "sim/stop_request.h"
@@ -96,7 +98,7 @@ int fly_in_window(const FlyArgs& a, const std::string& file) {
                r.flights, r.frames, r.latency.mean_ms, r.latency.p99_ms, r.latency.max_ms, r.latency.samples, r.screenshots,
                r.screenshots ? " in " + r.screenshot_dir.string() : "");
   for (const auto& f : r.recordings) spdlog::info("recorded {}", f);
-  return r.frozen ? 3 : 0;
+  return flight_exit_code(false, r.frozen, stop_flag().load());
 }
 #endif
 
@@ -113,7 +115,7 @@ int fly(const FlyArgs& a) {
   Scenario sc = load_scenario(file, overrides);
   const std::filesystem::path out =
       a.out_dir.empty() ? std::filesystem::path("runs") / std::filesystem::path(file).stem() : std::filesystem::path(a.out_dir);
-  std::filesystem::create_directories(out);
+  prepare_output_folder(out, a.out_dir.empty() ? "the default output folder" : "--out");
   std::ofstream(out / "scenario.toml") << "# The scenario as flown: " << file << "\n" << sc.config.to_toml() << "\n";
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
@@ -122,7 +124,8 @@ int fly(const FlyArgs& a) {
   std::unique_ptr<SwitchableRecorder> recorder;
   if (sc.record.enabled && !a.no_record && !sc.record.columns.empty()) {
     recorder = std::make_unique<SwitchableRecorder>(out / sc.record.file, recorded_signals(sim.diagram(), sc.record),
-                                                    record_every_steps(sc.record, sc.dt_s, file));
+                                                    record_every_steps(sc.record, sc.dt_s, file), false,
+                                                    sc.record.flush_period_s);
     session.add_observer(recorder.get());
     session.set_recording(recorder.get());
     recorder->start_recording(sim);
@@ -176,7 +179,10 @@ int fly(const FlyArgs& a) {
   spdlog::info("rendered {} frames to {}", n, o.frames_dir);
 #endif
   if (recorder) spdlog::info("recorded {} rows to {}", recorder->rows(), std::string(recorder->file()));
-  return r.frozen ? 3 : 0;
+  const bool recording_failed = recorder && !recorder->error().empty();
+  if (recording_failed) spdlog::error("the recording failed: {}", recorder->error());
+  // Like `run`: a flight a signal ended says so in its status.
+  return flight_exit_code(recording_failed, r.frozen, stop_flag().load());
 }
 
 }  // namespace

@@ -12,6 +12,9 @@
 #include "io/csv_recorder.h"
 #include "io/scenario_recording.h"
 #include "sim/executive.h"
+#include "sim/exit_codes.h"
+#include "sim/output_path.h"
+#include "sim/run_limits.h"
 #include "sim/scenario.h"
 #include "sim/snapshot_source.h"
 #include "sim/stop_request.h"
@@ -49,7 +52,7 @@ int run_scenario(const RunArgs& a) {
   Scenario sc = load_scenario(a.scenario, overrides);
   const std::filesystem::path out =
       a.out_dir.empty() ? std::filesystem::path("runs") / std::filesystem::path(a.scenario).stem() : std::filesystem::path(a.out_dir);
-  std::filesystem::create_directories(out);
+  prepare_output_folder(out, a.out_dir.empty() ? "the default output folder" : "--out");
   {
     std::ofstream f(out / "scenario.toml");
     f << "# The scenario as flown (after --set overrides): " << a.scenario << "\n" << sc.config.to_toml() << "\n";
@@ -71,7 +74,12 @@ int run_scenario(const RunArgs& a) {
   std::unique_ptr<CsvRecorder> recorder;
   if (sc.record.enabled && !a.no_record) {
     const int every = record_every_steps(sc.record, sc.dt_s, a.scenario);
-    recorder = std::make_unique<CsvRecorder>(out / sc.record.file, recorded_signals(sim.diagram(), sc.record), every);
+    int columns = 0;
+    for (const auto& c : recorded_signals(sim.diagram(), sc.record)) columns += c.signal.size;
+    check_recording_fits(out / sc.record.file,
+                         estimated_csv_bytes(step_count(sc.duration_s, sc.dt_s).steps / every + 1, columns));
+    recorder = std::make_unique<CsvRecorder>(out / sc.record.file, recorded_signals(sim.diagram(), sc.record), every,
+                                             sc.record.flush_period_s);
     observers.push_back(recorder.get());
   }
 
@@ -108,7 +116,10 @@ int run_scenario(const RunArgs& a) {
   opt.progress = !a.quiet && isatty(STDOUT_FILENO) && !opt.realtime;
   if (!a.quiet) spdlog::info("{}: {} s at dt {} s ({}){}", sc.title, sc.duration_s, sc.dt_s, to_string(sc.solver), opt.realtime ? ", real time" : "");
   const RunReport r = run_simulation(sim, observers, opt, stop_flag());
-  if (recorder) recorder->close();
+  const bool recording_failed = recorder && !recorder->close();
+  if (recording_failed)
+    spdlog::error("the recording failed: {}; {} whole rows are in {}", recorder->error(), recorder->rows(),
+                  recorder->path().string());
   if (!a.quiet) {
     spdlog::info("{}", describe(r));
     if (recorder) spdlog::info("recorded {} rows to {}", recorder->rows(), recorder->path().string());
@@ -120,13 +131,9 @@ int run_scenario(const RunArgs& a) {
                                a.video.empty() ? "" : " and " + a.video);
   }
 #endif
-  if (a.plot && recorder) write_run_plots(recorder->path(), out);
-  if (r.frozen) {
-    spdlog::error("the simulation froze at t = {:.3f} s: a state became NaN or infinite", sim.time_s());
-    return 3;
-  }
-  if (r.stopped_by_signal) return 128 + r.stopped_by_signal;
-  return 0;
+  if (a.plot && recorder && !recording_failed) write_run_plots(recorder->path(), out);
+  if (r.frozen) spdlog::error("the simulation froze at t = {:.3f} s: a state became NaN or infinite", sim.time_s());
+  return flight_exit_code(recording_failed, r.frozen, r.stopped_by_signal);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "sim/input_file.h"
 #include "sim/input_error.h"
 
 namespace pheagle {
@@ -128,6 +129,11 @@ SadData parse_sad(std::string_view text, const std::string& origin) {
                        "another value " + in_quotes(token) + " after entry 48 " +
                            std::string(kSadEntries.back().symbol));
     double v = 0;
+    // A first entry that is no number at all is a file of another kind
+    // (sad = "/etc/passwd"): refused without echoing what it holds.
+    if (number == 1 && !parse_number(token, v))
+      throw InputError(where, "SAD file", "48 numbers, one per line, the first " + describe_sad_entry(1),
+                       "a first entry that is not a number (not shown: this is not a SAD file)");
     if (!parse_number(token, v) || !std::isfinite(v))
       throw InputError(where, describe_sad_entry(number), "a finite number", in_quotes(token));
     entries.push_back(RawEntry{line_no, std::string(token), v});
@@ -176,14 +182,8 @@ SadData parse_sad(std::string_view text, const std::string& origin) {
   return d;
 }
 
-SadData load_sad_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(SourcePlace{path.string(), 0, 0}, "SAD file", "a readable file",
-                     "it cannot be opened");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return parse_sad(os.str(), path.string());
+SadData load_sad_file(const std::filesystem::path& path, const SourcePlace& named_at) {
+  return parse_sad(read_input_file(path, "SAD file", kMaxSadInputBytes, named_at), path.string());
 }
 
 }  // namespace pheagle

@@ -32,6 +32,8 @@
 #include <string>
 #include <string_view>
 
+#include "sim/input_error.h"
+
 namespace pheagle {
 
 // Immutable model data, one field per entry, names carrying units.
@@ -113,6 +115,7 @@ std::string describe_sad_entry(int number);
 SadData parse_sad(std::string_view text, const std::string& origin);
 
 // Reads and parses a file; InputError when it cannot be read.
-SadData load_sad_file(const std::filesystem::path& path);
+// named_at: where the path was written (the scenario's sad key), for messages.
+SadData load_sad_file(const std::filesystem::path& path, const SourcePlace& named_at = {});
 
 }  // namespace pheagle

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <optional>
+#include <string>
 
+#include "sim/finite_cast.h"
 #include "sim/input_error.h"
 
 namespace pheagle {
@@ -100,6 +104,7 @@ void heading_tape(Builder& b, const VehicleSnapshot& s, V2 c, const Viewport& vp
   const float half = 0.2f * float(vp.w_px);
   const float px_per_deg = half / 15.0f;
   const double hdg = std::fmod(std::fmod(s.psi_rad / kDeg, 360.0) + 360.0, 360.0);
+  if (!std::isfinite(hdg)) return;  // a diverged heading has no tape to draw
   const int first = int(std::ceil((hdg - 15) / 5.0)) * 5;
   for (int d = first; d <= hdg + 15; d += 5) {
     const float x = c.x() + float(d - hdg) * px_per_deg;
@@ -115,25 +120,40 @@ void heading_tape(Builder& b, const VehicleSnapshot& s, V2 c, const Viewport& vp
   b.polyline({{c.x() - 6 * u, y + 9 * u}, {c.x(), y + 2 * u}, {c.x() + 6 * u, y + 9 * u}});
 }
 
+constexpr double kMaxTapeValue = 1e7;  // kt or ft: past any flight a HUD shows
+
+void draw_readout_box(Builder& b, const char* readout, float x, float dir_sign, V2 c);
+
 void speed_tape(Builder& b, const char* readout, double value, double major, double minor, double span,
                 float x, float dir_sign, V2 c, const Viewport& vp) {
   // dir_sign = -1: airspeed, ticks left of the line's right side; +1: altitude.
   const float u = b.u();
   const float half_h = 0.22f * float(vp.h_px);
   const float px_per_unit = half_h / float(span / 2);
+  // Ticks by an integer count: at 1e300 ft, v += minor would never move v
+  // and the loop would never end; beyond what a tape can show, no ticks.
+  if (!(std::fabs(value) < kMaxTapeValue)) return draw_readout_box(b, readout, x, dir_sign, c);
   const double first = std::ceil((value - span / 2) / minor) * minor;
-  for (double v = first; v <= value + span / 2 + 1e-9; v += minor) {
+  const int ticks = clamped_int(span / minor, 0, 1000, 0) + 1;
+  for (int k = 0; k <= ticks; ++k) {
+    const double v = first + k * minor;
+    if (v > value + span / 2 + 1e-9) break;
     const float y = c.y() - float(v - value) * px_per_unit;
     const bool is_major = std::fmod(std::fabs(v) + 1e-6, major) < 1e-3;
     const float len = (is_major ? 10 : 5) * u;
     b.line({x, y}, {x - dir_sign * len, y});
     if (is_major && std::fabs(y - c.y()) > 20 * u) {  // not under the readout box
       char buf[16];
-      std::snprintf(buf, sizeof buf, "%d", int(std::lround(v)));
+      std::snprintf(buf, sizeof buf, "%d", rounded_int(v, 0));
       b.text(buf, {x - dir_sign * 14 * u, y}, dir_sign < 0 ? TextAlign::kRight : TextAlign::kLeft);
     }
   }
-  // Boxed readout beside the tape, pointing at it.
+  draw_readout_box(b, readout, x, dir_sign, c);
+}
+
+// Boxed readout beside the tape, pointing at it.
+void draw_readout_box(Builder& b, const char* readout, float x, float dir_sign, V2 c) {
+  const float u = b.u();
   const float box_w = 30 * u, box_h = 9 * u;
   const V2 bc(x - dir_sign * (box_w + 12 * u), c.y());
   b.box(bc, box_w, box_h);
@@ -227,6 +247,17 @@ void HudFrame::clear() {
 
 float hud_unit_px(const Viewport& vp) { return float(vp.h_px) / 768.0f; }
 
+namespace {
+// value rounded to a multiple of step, or dashes when it has no digits to
+// show (NaN, infinite, beyond 2^53): a diverged flight shows "---", not
+// INT_MIN from an undefined conversion.
+std::string readout_or_dashes(double value, double step) {
+  const std::optional<std::int64_t> n = rounded_if_representable(value / step);
+  if (!n) return kNoReadout;
+  return std::to_string(*n * static_cast<std::int64_t>(step));
+}
+}  // namespace
+
 void compute_hud(HudLayoutKind kind, const VehicleSnapshot& s, const PinholeCamera& cam, HudFrame* f) {
   f->clear();
   if (kind == HudLayoutKind::kNone) return;
@@ -281,16 +312,18 @@ void compute_hud(HudLayoutKind kind, const VehicleSnapshot& s, const PinholeCame
   char buf[32];
   HudReadouts& r = f->readouts;
   const double kt = s.vt_fps * kKtPerFps;
-  std::snprintf(buf, sizeof buf, "%d", int(std::lround(kt)));
-  r.airspeed_kt = buf;
-  std::snprintf(buf, sizeof buf, "%d", int(std::lround(s.alt_ft / 10.0)) * 10);
-  r.altitude_ft = buf;
-  int hdg = int(std::lround(s.psi_rad / kDeg)) % 360;
-  hdg = hdg <= 0 ? hdg + 360 : hdg;  // 360, not 000, for north
-  std::snprintf(buf, sizeof buf, "%03d", hdg);
-  r.heading_deg = buf;
-  std::snprintf(buf, sizeof buf, "%d", int(std::lround(-s.vdown_fps * 60.0 / 10.0)) * 10);
-  r.vertical_speed_fpm = buf;
+  r.airspeed_kt = readout_or_dashes(kt, 1);
+  r.altitude_ft = readout_or_dashes(s.alt_ft, 10);
+  const std::optional<std::int64_t> hdg_deg = rounded_if_representable(s.psi_rad / kDeg);
+  if (hdg_deg) {
+    std::int64_t hdg = *hdg_deg % 360;
+    hdg = hdg <= 0 ? hdg + 360 : hdg;  // 360, not 000, for north
+    std::snprintf(buf, sizeof buf, "%03d", static_cast<int>(hdg));
+    r.heading_deg = buf;
+  } else {
+    r.heading_deg = kNoReadout;
+  }
+  r.vertical_speed_fpm = readout_or_dashes(-s.vdown_fps * 60.0, 10);
   std::snprintf(buf, sizeof buf, "%.1f", s.nz_g);
   r.nz_g = buf;
   std::snprintf(buf, sizeof buf, "%.1f", s.alpha_rad / kDeg);

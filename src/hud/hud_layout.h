@@ -45,6 +45,9 @@ struct HudText {
   TextAlign align = TextAlign::kLeft;
 };
 
+// What a readout shows for a value it cannot display (NaN, infinite, huge).
+inline constexpr const char* kNoReadout = "---";
+
 // The digital readouts, as displayed (tests compare them to the state).
 struct HudReadouts {
   std::string airspeed_kt, altitude_ft, heading_deg, vertical_speed_fpm, nz_g, alpha_deg, mach;

@@ -1,8 +1,10 @@
 #include "io/csv_recorder.h"
 
-#include <cerrno>
+#include <time.h>
+
+#include <algorithm>
 #include <charconv>
-#include <cstring>
+#include <cmath>
 
 #include "sim/input_error.h"
 
@@ -11,19 +13,29 @@ namespace pheagle {
 namespace {
 constexpr size_t kBufferBytes = 1 << 18;
 constexpr size_t kMaxNumberChars = 32;  // "-1.2345678901234567e-308" fits
+
+// The coarse clock costs a few ns (vDSO, no syscall) and ticks every few ms:
+// plenty to time a flush period of a tenth of a second or more, cheap
+// enough to read on every row.
+std::int64_t coarse_monotonic_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC_COARSE, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
 }  // namespace
 
 CsvRecorder::CsvRecorder(const std::filesystem::path& file, std::vector<RecordedSignal> signals,
-                         int every_steps)
-    : path_(file), signals_(std::move(signals)), every_(every_steps < 1 ? 1 : every_steps) {
+                         int every_steps, double flush_period_s)
+    : path_(file),
+      signals_(std::move(signals)),
+      every_(every_steps < 1 ? 1 : every_steps),
+      flush_period_ns_(static_cast<std::int64_t>(std::llround(std::clamp(flush_period_s, 1e-3, 3600.0) * 1e9))) {
   if (file.has_parent_path()) {
     std::error_code ec;
     std::filesystem::create_directories(file.parent_path(), ec);
   }
-  file_ = std::fopen(file.string().c_str(), "wb");
-  if (!file_)
-    throw InputError(SourcePlace{file.string(), 0, 0}, "recording", "a file that can be written",
-                     std::strerror(errno));
+  file_ = std::make_unique<RowFile>(file);
+  last_flush_ns_ = coarse_monotonic_ns();
   size_t width = 1;
   for (const auto& s : signals_) width += static_cast<size_t>(s.signal.size);
   buffer_.resize(std::max(kBufferBytes, 4 * width * kMaxNumberChars));
@@ -42,7 +54,7 @@ void CsvRecorder::write_header() {
     }
   }
   h += "\n";
-  std::fwrite(h.data(), 1, h.size(), file_);
+  file_->write_rows(h.data(), h.size(), 0);
 }
 
 void CsvRecorder::sample(long step_index, double t_s) {
@@ -50,7 +62,7 @@ void CsvRecorder::sample(long step_index, double t_s) {
 }
 
 void CsvRecorder::write_row(double t_s) {
-  if (!file_) return;
+  if (closed_ || !file_->ok()) return;
   size_t width = (1 + signals_.size()) * kMaxNumberChars;
   for (const auto& s : signals_) width += static_cast<size_t>(s.signal.size) * kMaxNumberChars;
   if (used_ + width > buffer_.size()) flush();
@@ -66,20 +78,33 @@ void CsvRecorder::write_row(double t_s) {
   *p++ = '\n';
   used_ = static_cast<size_t>(p - buffer_.data());
   ++rows_;
+  ++buffered_rows_;
+  flush_if_due();
+}
+
+void CsvRecorder::flush_if_due() {
+  const std::int64_t now = coarse_monotonic_ns();
+  if (now - last_flush_ns_ < flush_period_ns_) return;
+  flush();
+  last_flush_ns_ = now;
 }
 
 void CsvRecorder::flush() {
-  if (!file_) return;
-  if (used_) std::fwrite(buffer_.data(), 1, used_, file_);
+  if (closed_) return;
+  if (used_) file_->write_rows(buffer_.data(), used_, buffered_rows_);
   used_ = 0;
-  std::fflush(file_);
+  buffered_rows_ = 0;
 }
 
-void CsvRecorder::close() {
-  if (!file_) return;
+bool CsvRecorder::close() {
+  if (closed_) return file_->ok();
   flush();
-  std::fclose(file_);
-  file_ = nullptr;
+  closed_ = true;
+  return file_->close();
 }
+
+long CsvRecorder::rows() const { return closed_ || !file_->ok() ? file_->rows_on_disk() : rows_; }
+bool CsvRecorder::ok() const { return file_->ok(); }
+const std::string& CsvRecorder::error() const { return file_->error(); }
 
 }  // namespace pheagle

@@ -5,11 +5,20 @@
 // written in large blocks, so recording every step stays cheap. The file
 // is flushed and closed by close(), by the destructor, and therefore on every
 // exit path of the executive: normal end, an error, Ctrl-C or SIGTERM.
-#include <cstdio>
+//
+// Durability: the buffer is also handed to the kernel every flush_period_s
+// of wall-clock time (default 0.25 s), so a SIGKILL or a crash of a
+// real-time flight loses at most that much. Every write and the close are
+// checked (io/row_file.h): after a failure ok() is false, error() says why,
+// rows() is the number of whole rows really in the file, and nothing more is
+// written; the caller fails the run.
+#include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "io/row_file.h"
 #include "sim/diagram.h"
 #include "sim/executive.h"
 
@@ -24,7 +33,10 @@ class CsvRecorder : public StepObserver {
  public:
   // every_steps: write a row every N steps (1 = every step). Opens the file
   // and writes the header; throws InputError when the file cannot be made.
-  CsvRecorder(const std::filesystem::path& file, std::vector<RecordedSignal> signals, int every_steps);
+  // flush_period_s > 0: the longest wall-clock time a row waits in memory.
+  CsvRecorder(const std::filesystem::path& file, std::vector<RecordedSignal> signals, int every_steps,
+              double flush_period_s = kDefaultFlushPeriod_s);
+  static constexpr double kDefaultFlushPeriod_s = 0.25;
   ~CsvRecorder() override;
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
@@ -39,18 +51,28 @@ class CsvRecorder : public StepObserver {
     close();
   }
   void flush();
-  void close();  // idempotent
-  long rows() const { return rows_; }
+  // Idempotent; false when any write, flush or the close failed.
+  bool close();
+  // Rows in the file: after close (or a failure) exactly what a reader
+  // finds; while recording, rows sampled so far.
+  long rows() const;
+  bool ok() const;
+  const std::string& error() const;
   const std::filesystem::path& path() const { return path_; }
 
  private:
   void write_header();
+  void flush_if_due();
   std::filesystem::path path_;
   std::vector<RecordedSignal> signals_;
   int every_;
-  std::FILE* file_ = nullptr;
+  std::int64_t flush_period_ns_;
+  std::int64_t last_flush_ns_ = 0;
+  std::unique_ptr<RowFile> file_;
+  bool closed_ = false;
   std::vector<char> buffer_;
   size_t used_ = 0;
+  long buffered_rows_ = 0;
   long rows_ = 0;
 };
 

@@ -18,7 +18,8 @@ std::vector<RecordedSignal> recorded_signals(const Diagram& diagram, const Recor
 int record_every_steps(const RecordSettings& record, double dt_s, const std::string& scenario_file) {
   if (record.rate_hz <= 0) return 1;
   const double e = 1.0 / (record.rate_hz * dt_s);
-  const auto every = static_cast<int>(std::lround(e));
+  // A rate of 1e-300 Hz is no step count: refused before any conversion.
+  const int every = e >= 0.5 && e < 1e9 ? static_cast<int>(std::lround(e)) : 0;
   if (every < 1 || std::abs(e - every) > 1e-6)
     throw InputError(SourcePlace{scenario_file, 0, 0}, "record.rate_hz",
                      fmt::format("a rate that divides the step rate {:g} Hz", 1.0 / dt_s),

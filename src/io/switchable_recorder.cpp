@@ -5,8 +5,12 @@
 namespace pheagle {
 
 SwitchableRecorder::SwitchableRecorder(std::filesystem::path first_file, std::vector<RecordedSignal> signals,
-                                       int every_steps, bool keep_existing)
-    : first_(std::move(first_file)), signals_(std::move(signals)), every_(every_steps), keep_existing_(keep_existing) {}
+                                       int every_steps, bool keep_existing, double flush_period_s)
+    : first_(std::move(first_file)),
+      signals_(std::move(signals)),
+      every_(every_steps),
+      keep_existing_(keep_existing),
+      flush_period_s_(flush_period_s) {}
 
 std::filesystem::path SwitchableRecorder::series_name(int n) const {
   if (n == 1) return first_;
@@ -19,7 +23,7 @@ void SwitchableRecorder::start_recording(const Simulation& sim) {
   if (current_) return;
   std::filesystem::path p = series_name(next_n_++);
   while (keep_existing_ && std::filesystem::exists(p)) p = series_name(next_n_++);
-  current_ = std::make_unique<CsvRecorder>(p, signals_, every_);
+  current_ = std::make_unique<CsvRecorder>(p, signals_, every_, flush_period_s_);
   written_.push_back(p);
   file_ = p.string();
   // The instant the instructor pressed record is the first row, whatever
@@ -30,7 +34,7 @@ void SwitchableRecorder::start_recording(const Simulation& sim) {
 
 void SwitchableRecorder::stop_recording() {
   if (!current_) return;
-  current_->close();
+  if (!current_->close() && error_.empty()) error_ = current_->error();
   rows_ = current_->rows();
   current_.reset();
 }

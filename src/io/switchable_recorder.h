@@ -23,7 +23,7 @@ class SwitchableRecorder final : public StepObserver, public RecordingControl {
   // program keeps what earlier ones wrote); otherwise the series starts
   // over at first_file, as `pheagle run` replaces its run.csv.
   SwitchableRecorder(std::filesystem::path first_file, std::vector<RecordedSignal> signals, int every_steps,
-                     bool keep_existing = false);
+                     bool keep_existing = false, double flush_period_s = CsvRecorder::kDefaultFlushPeriod_s);
 
   void on_step(const Simulation& sim) override;
   void on_finish(const Simulation& sim) override;
@@ -33,6 +33,9 @@ class SwitchableRecorder final : public StepObserver, public RecordingControl {
   bool recording() const override { return current_ != nullptr; }
   long rows() const override { return rows_; }
   std::string_view file() const override { return file_; }
+  // The first I/O error of any file of the series ("" = none): the flight
+  // fails with it (a recording that lost rows is not a recording).
+  const std::string& error() const { return error_; }
   int files_written() const { return static_cast<int>(written_.size()); }
   const std::filesystem::path& path_of(int k) const { return written_[static_cast<std::size_t>(k)]; }
 
@@ -43,6 +46,8 @@ class SwitchableRecorder final : public StepObserver, public RecordingControl {
   std::vector<RecordedSignal> signals_;
   int every_;
   bool keep_existing_;
+  double flush_period_s_;
+  std::string error_;
   std::unique_ptr<CsvRecorder> current_;
   long rows_ = 0;
   int next_n_ = 1;

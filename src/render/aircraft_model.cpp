@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
+#include "render/obj_check.h"
 #include "sim/input_error.h"
+#include "sim/input_file.h"
 
 namespace pheagle {
 
@@ -13,10 +15,13 @@ AircraftModel load_aircraft_model(const std::string& path) {
   config.triangulate = true;
   config.vertex_color = true;
   config.mtl_search_path = "";
+  const std::string text = read_input_file(path, "aircraft model (OBJ)", kMaxModelInputBytes);
+  check_obj_text(text, path);
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config))
+  if (!reader.ParseFromString(text, "", config))
     throw InputError(SourcePlace{path, 0, 0}, "aircraft model", "a Wavefront OBJ file", reader.Error());
   const tinyobj::attrib_t& a = reader.GetAttrib();
+  const std::size_t num_vertices = a.vertices.size() / 3;
   AircraftModel m;
   float lo[3] = {1e9f, 1e9f, 1e9f}, hi[3] = {-1e9f, -1e9f, -1e9f};
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
@@ -25,7 +30,13 @@ AircraftModel load_aircraft_model(const std::string& path) {
       float p[3][3];
       float c[3] = {0, 0, 0};
       for (int k = 0; k < 3; ++k) {
-        const std::size_t vi = std::size_t(idx[i + std::size_t(k)].vertex_index);
+        const int raw = idx[i + std::size_t(k)].vertex_index;
+        // check_obj_text has refused bad indices; this guards the read
+        // against a disagreement with tinyobjloader's own resolution.
+        if (raw < 0 || std::size_t(raw) >= num_vertices)
+          throw InputError(SourcePlace{path, 0, 0}, "aircraft model face", "indices of existing vertices",
+                           std::to_string(raw + 1));
+        const std::size_t vi = std::size_t(raw);
         for (int j = 0; j < 3; ++j) {
           p[k][j] = a.vertices[3 * vi + std::size_t(j)];
           lo[j] = std::min(lo[j], p[k][j]);

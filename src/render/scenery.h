@@ -82,6 +82,18 @@ struct Scenery {
   Eigen::Vector3d tower_eye_ned_ft{500, -700, -70};
 };
 
+// Limits of a scenery file (docs/reliability.md): each bounds the memory
+// and the draw time a file can ask for. 200 forests of 20,000 trees took
+// more than 6 GB; the whole scenery's trees are capped together.
+inline constexpr int kMaxSceneryRunways = 16;
+inline constexpr int kMaxSceneryPavements = 256;
+inline constexpr int kMaxSceneryBuildings = 1024;
+inline constexpr int kMaxSceneryTowers = 16;
+inline constexpr int kMaxSceneryForests = 256;
+inline constexpr int kMaxSceneryHills = 256;
+inline constexpr int kMaxSceneryTreesPerForest = 20000;
+inline constexpr long kMaxSceneryTrees = 50000;
+
 // Runway designator from a heading: 0..360 deg -> "36", 92 deg -> "09".
 std::string runway_designator(double heading_deg);
 

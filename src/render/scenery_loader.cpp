@@ -7,6 +7,10 @@
 #include <toml++/toml.h>
 
 #include "render/scenery.h"
+#include "sim/finite_cast.h"
+#include "sim/input_file.h"
+#include "sim/nearest_key.h"
+#include "sim/toml_bounds.h"
 #include "sim/input_error.h"
 
 namespace pheagle {
@@ -77,15 +81,25 @@ class TableReader {
     *out = Rgb{c[0], c[1], c[2]};
   }
   void allow(const char* key) { (void)take(key); }
+  [[noreturn]] void fail_at(const char* key, const std::string& expected, const std::string& found) const {
+    const toml::node* n = t_.get(key);
+    throw InputError(place_of(n ? n->source() : t_.source(), file_), context_ + "." + key, expected, found);
+  }
   void finish() const {
     for (auto&& [k, v] : t_) {
       if (!used_.count(std::string(k.str())))
         throw InputError(place_of(k.source(), file_), "key in " + context_,
-                         "one of: " + known_, "unknown key \"" + std::string(k.str()) + "\"");
+                         "one of: " + known_,
+                         "unknown key \"" + std::string(k.str()) + "\"" + did_you_mean(k.str(), known_keys()));
     }
   }
 
  private:
+  std::vector<std::string> known_keys() const {
+    std::vector<std::string> out;
+    for (const auto& [k, v] : used_) out.push_back(k);
+    return out;
+  }
   const toml::node* take(const char* key) {
     used_.insert({key, true});
     known_ += (known_.empty() ? "" : ", ") + std::string(key);
@@ -104,7 +118,8 @@ class TableReader {
 constexpr double kBig = 1e7;  // 1,900 miles: nothing in a scenery is farther
 
 // [[name]] arrays of tables: each entry read by `read`.
-void for_each_entry(const toml::table& root, const char* name, const std::string& file,
+// At most max_entries of them (the limits are in render/scenery.h).
+void for_each_entry(const toml::table& root, const char* name, int max_entries, const std::string& file,
                     const std::function<void(TableReader&)>& read) {
   const toml::node* n = root.get(name);
   if (n == nullptr) return;
@@ -112,6 +127,10 @@ void for_each_entry(const toml::table& root, const char* name, const std::string
   if (arr == nullptr)
     throw InputError(place_of(n->source(), file), name, std::string("[[") + name + "]] tables",
                      found_text(*n));
+  if (arr->size() > static_cast<std::size_t>(max_entries))
+    throw InputError(place_of((*arr)[static_cast<std::size_t>(max_entries)].source(), file), name,
+                     "at most " + std::to_string(max_entries) + " [[" + name + "]] tables",
+                     std::to_string(arr->size()));
   int index = 0;
   for (const toml::node& e : *arr) {
     ++index;
@@ -132,7 +151,8 @@ void read_place(TableReader& r, double* north, double* east) {
 }  // namespace
 
 std::string runway_designator(double heading_deg) {
-  int n = static_cast<int>(std::lround(std::fmod(std::fmod(heading_deg, 360.0) + 360.0, 360.0) / 10.0));
+  // A non-finite heading has no designator: "36" rather than an undefined conversion.
+  int n = rounded_int(std::fmod(std::fmod(heading_deg, 360.0) + 360.0, 360.0) / 10.0, 36);
   if (n == 0) n = 36;
   char buf[8];
   std::snprintf(buf, sizeof buf, "%02d", n);
@@ -140,6 +160,7 @@ std::string runway_designator(double heading_deg) {
 }
 
 Scenery parse_scenery(const std::string& text, const std::string& file) {
+  check_toml_bounds(text, file);
   toml::table root;
   try {
     root = toml::parse(text, file);
@@ -194,7 +215,7 @@ Scenery parse_scenery(const std::string& text, const std::string& file) {
     const double k = std::round(s.ground.field_tile_ft / s.ground.detail_tile_ft);
     s.ground.field_tile_ft = std::max(1.0, k) * s.ground.detail_tile_ft;
   }
-  for_each_entry(root, "runway", file, [&](TableReader& r) {
+  for_each_entry(root, "runway", kMaxSceneryRunways, file, [&](TableReader& r) {
     RunwayDef d;
     r.string("designator", &d.designator);
     r.number("threshold_north_ft", &d.threshold_north_ft, -kBig, kBig);
@@ -205,7 +226,7 @@ Scenery parse_scenery(const std::string& text, const std::string& file) {
     if (d.designator.empty()) d.designator = runway_designator(d.heading_deg);
     s.runways.push_back(d);
   });
-  for_each_entry(root, "pavement", file, [&](TableReader& r) {
+  for_each_entry(root, "pavement", kMaxSceneryPavements, file, [&](TableReader& r) {
     PavementDef d;
     read_place(r, &d.north_ft, &d.east_ft);
     r.number("length_ft", &d.length_ft, 1, 1e5);
@@ -213,7 +234,7 @@ Scenery parse_scenery(const std::string& text, const std::string& file) {
     r.number("heading_deg", &d.heading_deg, -360, 360);
     s.pavements.push_back(d);
   });
-  for_each_entry(root, "building", file, [&](TableReader& r) {
+  for_each_entry(root, "building", kMaxSceneryBuildings, file, [&](TableReader& r) {
     BuildingDef d;
     read_place(r, &d.north_ft, &d.east_ft);
     r.number("length_ft", &d.length_ft, 1, 1e4);
@@ -224,7 +245,7 @@ Scenery parse_scenery(const std::string& text, const std::string& file) {
     r.color("roof_rgb", &d.roof);
     s.buildings.push_back(d);
   });
-  for_each_entry(root, "tower", file, [&](TableReader& r) {
+  for_each_entry(root, "tower", kMaxSceneryTowers, file, [&](TableReader& r) {
     TowerDef d;
     read_place(r, &d.north_ft, &d.east_ft);
     r.number("height_ft", &d.height_ft, 10, 1000);
@@ -232,18 +253,23 @@ Scenery parse_scenery(const std::string& text, const std::string& file) {
     r.number("cab_ft", &d.cab_ft, 4, 200);
     s.towers.push_back(d);
   });
-  for_each_entry(root, "forest", file, [&](TableReader& r) {
+  long trees = 0;
+  for_each_entry(root, "forest", kMaxSceneryForests, file, [&](TableReader& r) {
     ForestDef d;
     read_place(r, &d.north_ft, &d.east_ft);
     r.number("radius_ft", &d.radius_ft, 0, 1e5);
-    r.integer("count", &d.count, 1, 20000);
+    r.integer("count", &d.count, 1, kMaxSceneryTreesPerForest);
+    trees += d.count;
+    if (trees > kMaxSceneryTrees)
+      r.fail_at("count", "at most " + std::to_string(kMaxSceneryTrees) + " trees in all forests together",
+                std::to_string(trees) + " with this forest");
     r.number("height_ft", &d.height_ft, 2, 300);
     int seed = 1;
     r.integer("seed", &seed, 0, 1 << 30);
     d.seed = static_cast<unsigned>(seed);
     s.forests.push_back(d);
   });
-  for_each_entry(root, "hill", file, [&](TableReader& r) {
+  for_each_entry(root, "hill", kMaxSceneryHills, file, [&](TableReader& r) {
     HillDef d;
     read_place(r, &d.north_ft, &d.east_ft);
     r.number("radius_ft", &d.radius_ft, 10, 1e6);
@@ -280,14 +306,7 @@ Scenery parse_scenery(const std::string& text, const std::string& file) {
 }
 
 Scenery load_scenery(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) throw InputError(SourcePlace{path, 0, 0}, "scenery file", "a readable file", "cannot open it");
-  std::string text;
-  char buf[65536];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  std::fclose(f);
-  return parse_scenery(text, path);
+  return parse_scenery(read_input_file(path, "scenery file", kMaxTomlInputBytes), path);
 }
 
 std::string default_scenery_path() { return std::string(PHEAGLE_SCENERY_DIR) + "/default_airfield.toml"; }

@@ -2,10 +2,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <toml++/toml.h>
 
+#include "sim/input_file.h"
+#include "sim/nearest_key.h"
+#include "sim/toml_bounds.h"
 #include "sim/units.h"
 
 namespace pheagle {
@@ -14,6 +18,9 @@ namespace pheagle {
 class TomlDocument {
  public:
   toml::table root;
+  // Values a --set put in: dotted path -> the argument, so an error in one
+  // names the --set, not the file it overrode.
+  std::map<std::string, std::string> set_origins;
 };
 
 namespace {
@@ -49,6 +56,7 @@ Config::Config(std::shared_ptr<TomlDocument> doc, const void* table, std::string
     : doc_(std::move(doc)), table_(table), file_(std::move(file)), path_(std::move(path)) {}
 
 Config Config::parse(std::string_view text, const std::string& origin) {
+  check_toml_bounds(text, origin);
   auto doc = std::make_shared<TomlDocument>();
   try {
     doc->root = toml::parse(text, origin);
@@ -62,12 +70,8 @@ Config Config::parse(std::string_view text, const std::string& origin) {
   return Config(doc, t, origin, "");
 }
 
-Config Config::load_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(SourcePlace{path.string(), 0, 0}, "cannot open the file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), path.string());
+Config Config::load_file(const std::filesystem::path& path, const SourcePlace& named_at) {
+  return parse(read_input_file(path, "TOML file", kMaxTomlInputBytes, named_at), path.string());
 }
 
 std::filesystem::path Config::directory() const {
@@ -91,6 +95,9 @@ const void* Config::node(std::string_view key) const {
 void Config::mark_used(std::string_view key) const { used_.insert(std::string(key)); }
 
 SourcePlace Config::place(std::string_view key) const {
+  if (!key.empty())
+    if (auto it = doc_->set_origins.find(join_path(path_, key)); it != doc_->set_origins.end())
+      return SourcePlace{it->second, 0, 0};
   if (!key.empty())
     if (const auto* n = as_table(table_)->get(key)) return place_of(*n, file_);
   return place_of(*as_table(table_), file_);
@@ -118,6 +125,10 @@ std::optional<double> quantity_of(const toml::node& n, std::string_view unit, st
   }
   if (auto s = n.value<std::string>()) {
     auto q = parse_quantity(*s);
+    if (!q && starts_with_number(*s)) {
+      *why = "a number with a known unit (" + known_units() + ")";
+      return std::nullopt;
+    }
     if (!q) {
       *why = unit.empty() ? std::string("a number") : "a number, optionally with a unit (in " + std::string(unit) + ")";
       return std::nullopt;
@@ -144,7 +155,7 @@ std::optional<double> quantity_of(const toml::node& n, std::string_view unit, st
 
 double Config::number(std::string_view key, std::string_view unit) const {
   const auto* n = as_node(node(key));
-  if (!n) fail(key, unit.empty() ? "a number" : "a number in " + std::string(unit), "nothing (the key is required)");
+  if (!n) fail_missing(key, unit.empty() ? "a number" : "a number in " + std::string(unit));
   std::string why;
   auto v = quantity_of(*n, unit, &why);
   if (!v) fail(key, why, node_text(*n));
@@ -161,7 +172,7 @@ double Config::number(std::string_view key, double fallback, std::string_view un
 
 int Config::integer(std::string_view key) const {
   const auto* n = as_node(node(key));
-  if (!n) fail(key, "a whole number", "nothing (the key is required)");
+  if (!n) fail_missing(key, "a whole number");
   auto v = n->value_exact<int64_t>();
   if (!v || *v < INT32_MIN || *v > INT32_MAX) fail(key, "a whole number", node_text(*n));
   return static_cast<int>(*v);
@@ -185,7 +196,7 @@ bool Config::boolean(std::string_view key, bool fallback) const {
 
 std::string Config::string(std::string_view key) const {
   const auto* n = as_node(node(key));
-  if (!n) fail(key, "a string", "nothing (the key is required)");
+  if (!n) fail_missing(key, "a string");
   auto v = n->value_exact<std::string>();
   if (!v) fail(key, "a string", node_text(*n));
   return *v;
@@ -224,7 +235,7 @@ bool Config::is_array(std::string_view key) const {
 
 std::vector<double> Config::numbers(std::string_view key, std::string_view unit) const {
   const auto* n = as_node(node(key));
-  if (!n) fail(key, "an array of numbers", "nothing (the key is required)");
+  if (!n) fail_missing(key, "an array of numbers");
   std::vector<double> out;
   std::string why;
   if (const auto* arr = n->as_array()) {
@@ -243,7 +254,7 @@ std::vector<double> Config::numbers(std::string_view key, std::string_view unit)
 
 std::vector<std::string> Config::strings(std::string_view key) const {
   const auto* n = as_node(node(key));
-  if (!n) fail(key, "an array of strings", "nothing (the key is required)");
+  if (!n) fail_missing(key, "an array of strings");
   std::vector<std::string> out;
   if (auto s = n->value_exact<std::string>()) return {*s};
   const auto* arr = n->as_array();
@@ -258,7 +269,7 @@ std::vector<std::string> Config::strings(std::string_view key) const {
 
 Eigen::MatrixXd Config::matrix(std::string_view key) const {
   const auto* n = as_node(node(key));
-  if (!n) fail(key, "a matrix (an array of rows)", "nothing (the key is required)");
+  if (!n) fail_missing(key, "a matrix (an array of rows)");
   std::string why;
   if (!n->is_array()) {
     auto v = quantity_of(*n, "", &why);
@@ -317,10 +328,25 @@ void Config::check_all_used() const {
     if (used_.count(k.str())) continue;
     std::string known;
     for (const auto& u : used_) known += (known.empty() ? "" : ", ") + u;
+    const std::vector<std::string> candidates(used_.begin(), used_.end());
     throw InputError(place_of(v, file_), "unknown key '" + join_path(path_, k.str()) + "'",
                      known.empty() ? std::string("no keys here") : "one of: " + known,
-                     "'" + std::string(k.str()) + "'");
+                     "'" + std::string(k.str()) + "'" + did_you_mean(k.str(), candidates));
   }
+}
+
+void Config::fail_missing(std::string_view key, const std::string& expected) const {
+  // A required key that is absent is often present misspelt ("amplitdue"):
+  // then the misspelling is the error, at its own line.
+  for (const auto& [k, v] : *as_table(table_)) {
+    if (used_.count(k.str()) || k.str() == key) continue;
+    // Short keys are left alone: "ki" beside a missing "kp" is a key of its own.
+    if (key.size() >= 4 && nearest_key(k.str(), {std::string(key)}))
+      throw InputError(place_of(v, file_), "unknown key '" + join_path(path_, k.str()) + "'",
+                       "'" + std::string(key) + "' (required here)",
+                       "'" + std::string(k.str()) + "' (did you mean '" + std::string(key) + "'?)");
+  }
+  fail(key, expected, "nothing (the key is required)");
 }
 
 namespace {
@@ -370,7 +396,11 @@ void Config::set_from_text(std::string_view dotted_path, std::string_view value_
     t = next->as_table();
   }
   const std::string& last = parts->back();
+  std::string joined;
+  for (const auto& p : *parts) joined = join_path(joined, p);
+  doc_->set_origins[join_path(path_, joined)] = origin;
   // Parse the value as TOML; fall back to a string ("-2 deg").
+  check_toml_bounds("v = " + std::string(value_text), "--set " + std::string(dotted_path));
   try {
     auto tmp = toml::parse("v = " + std::string(value_text));
     if (auto* v = tmp.get("v")) {

@@ -25,7 +25,8 @@ class Config {
   // An empty table (every getter falls back to its default).
   Config();
   // Parses a TOML file; throws InputError with the parser's line and column.
-  static Config load_file(const std::filesystem::path& path);
+  // named_at: where the path was written (an include or file key), for messages.
+  static Config load_file(const std::filesystem::path& path, const SourcePlace& named_at = {});
   // Parses TOML text; `origin` names it in messages.
   static Config parse(std::string_view text, const std::string& origin);
 
@@ -66,6 +67,9 @@ class Config {
   SourcePlace place(std::string_view key = "") const;
   [[noreturn]] void fail(std::string_view key, const std::string& expected,
                          const std::string& found) const;
+  // A required key is absent: the unknown key nearest to it (a misspelling)
+  // when there is one, else "found nothing".
+  [[noreturn]] void fail_missing(std::string_view key, const std::string& expected) const;
   // Text of a value for messages ("-2 deg", "[1, 2]", "a table").
   std::string describe(std::string_view key) const;
 

@@ -14,9 +14,25 @@ std::string SourcePlace::str() const {
   return fmt::format("{}:{}:{}", name, line, column);
 }
 
+std::string echoed_token(std::string_view found) {
+  // Bytes a terminal would act on (escapes, NUL, a file's binary) are shown
+  // as \xNN; a megabyte token comes back as its start and its length.
+  std::string out;
+  std::size_t shown = 0;
+  for (const char c : found) {
+    if (shown == kMaxEchoedChars) break;
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f) out += c;
+    else out += fmt::format("\\x{:02x}", u);
+    ++shown;
+  }
+  if (found.size() > shown) out += fmt::format("... ({} characters in all)", found.size());
+  return out;
+}
+
 InputError::InputError(SourcePlace where, const std::string& what, const std::string& expected,
                        const std::string& found)
-    : std::runtime_error(where.str() + ": " + what + ": expected " + expected + ", found " + found),
+    : std::runtime_error(where.str() + ": " + what + ": expected " + expected + ", found " + echoed_token(found)),
       where_(std::move(where)) {}
 
 InputError::InputError(SourcePlace where, const std::string& message)

@@ -4,7 +4,9 @@
 // load time, never inside the step. The message names where (file:line:col),
 // what was expected and what was found, so a student can fix the file alone.
 #include <stdexcept>
+#include <cstddef>
 #include <string>
+#include <string_view>
 
 namespace pheagle {
 
@@ -14,6 +16,12 @@ struct SourcePlace {
   int column = 0;    // 1-based; 0 = unknown
   std::string str() const;  // "file:line:col" (parts that are known)
 };
+
+// What an error shows of a value it found: at most kMaxEchoedChars
+// characters, control and non-ASCII bytes escaped, the total length said
+// when cut. Every InputError's `found` passes through it.
+inline constexpr std::size_t kMaxEchoedChars = 80;
+std::string echoed_token(std::string_view found);
 
 class InputError : public std::runtime_error {
  public:

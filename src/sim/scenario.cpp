@@ -10,6 +10,8 @@
 
 #include "fdm/sad_file.h"
 #include "fdm/trim_scenario.h"
+#include "sim/output_path.h"
+#include "sim/run_limits.h"
 #include "sim/subsystem_ports.h"
 #include "sources/input_source.h"
 
@@ -52,7 +54,7 @@ std::filesystem::path resolve_sad(const Config& aircraft, const LoadContext& loa
 // altitude is the SAD density (how the thesis trimmed the Navion). A SAD
 // describes one flight condition; this keeps its trim point a trim point.
 Config default_atmosphere(const Config& aircraft, const LoadContext& load, const std::string& origin) {
-  const SadData sad = load_sad_file(resolve_sad(aircraft, load));
+  const SadData sad = load_sad_file(resolve_sad(aircraft, load), aircraft.place("sad"));
   return Config::parse(fmt::format("match_density_slugft3 = {:.17g}\nmatch_alt_ft = {:.17g}\n",
                                    sad.density_slugft3, sad.alt_ft),
                        origin + " (the SAD's atmosphere)");
@@ -80,7 +82,7 @@ void add_subsystem(DiagramBuilder& builder, const std::string& name, const Confi
   if (depth > 8) table.fail("file", "subsystems nested at most 8 deep", "deeper nesting (a file including itself?)");
   std::filesystem::path file = table.string("file");
   if (file.is_relative()) file = load.scenario_dir / file;
-  Config sub = Config::load_file(file);
+  Config sub = Config::load_file(file, table.place("file"));
   if (table.has("set")) {
     const Config set = table.table("set");
     for (const auto& key : set.keys()) {
@@ -158,7 +160,7 @@ Config with_included_model(const Config& table, const LoadContext& load) {
   if (!std::filesystem::exists(path))
     table.fail("include", "a model file in " + load.aircraft_dir.string() + " or beside the scenario",
                "\"" + inc.string() + "\" (no such file)");
-  Config merged = Config::load_file(path);
+  Config merged = Config::load_file(path, table.place("include"));
   merged.merge_from(table);  // values keep their own file and line for messages
   for (const auto& k : table.keys()) table.mark_used(k);
   merged.mark_used("include");
@@ -250,6 +252,8 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   if (!(s.dt_s > 0 && s.dt_s <= 1)) sim.fail("dt_s", "a step between 0 and 1 s", sim.describe("dt_s"));
   s.duration_s = sim.number("duration_s", 30, "s");
   if (!(s.duration_s >= 0)) sim.fail("duration_s", "a duration >= 0 s", sim.describe("duration_s"));
+  if (const StepCount n = step_count(s.duration_s, s.dt_s); !n.problem.empty())
+    sim.fail(sim.has("duration_s") ? "duration_s" : "dt_s", n.problem, sim.describe(sim.has("duration_s") ? "duration_s" : "dt_s"));
   s.solver = parse_solver_kind(sim.choice("solver", {"euler", "ab2", "rk4"}, "rk4"));
   s.realtime = sim.boolean("realtime", false);
   s.time_scale = sim.number("time_scale", 1.0);
@@ -365,6 +369,11 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   s.record.rate_hz = rec.number("rate_hz", 0.0, "");
   if (s.record.rate_hz < 0) rec.fail("rate_hz", "a rate >= 0 (0 = every step)", rec.describe("rate_hz"));
   s.record.file = rec.string("file", "run.csv");
+  if (!is_confined_relative_path(s.record.file))
+    rec.fail("file", "a relative path inside the output folder (not absolute, no '..')", rec.describe("file"));
+  s.record.flush_period_s = rec.number("flush_period_s", 0.25, "s");
+  if (!(s.record.flush_period_s >= 0.001 && s.record.flush_period_s <= 60))
+    rec.fail("flush_period_s", "a period from 0.001 to 60 s", rec.describe("flush_period_s"));
   auto add_column = [&](const std::string& signal) {
     auto dot = signal.find('.');
     s.record.columns.push_back(RecordColumn{dot == std::string::npos ? signal : signal, signal});
@@ -394,6 +403,9 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     s.diagram->find_signal_or_input(c.signal);  // unknown names fail at load, not at the first row
   }
   root.check_all_used();
+  if (s.diagram->blocks().empty())
+    throw InputError(SourcePlace{origin, 0, 0}, "scenario", "an [aircraft], [inputs] or [blocks] to fly",
+                     "none: an empty scenario would fly nothing");
   s.config = root;
   return s;
 }

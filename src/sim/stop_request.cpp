@@ -15,6 +15,10 @@ void install_stop_handlers() {
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+  // A closed terminal (SIGHUP) and Ctrl-\ (SIGQUIT) stop like Ctrl-C: the
+  // recording closes with every row instead of the default kill or core.
+  sigaction(SIGHUP, &sa, nullptr);
+  sigaction(SIGQUIT, &sa, nullptr);
 }
 
 const std::atomic<int>& stop_flag() { return g_stop; }

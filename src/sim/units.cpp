@@ -45,7 +45,29 @@ constexpr std::array kUnits{
     UnitDef{"g", "load", 1.0},
 };
 
+// Common spellings of the units above (issue 15): what a student writes
+// first. Each maps to exactly one unit, so none is ambiguous.
+struct UnitAlias {
+  std::string_view spelling, unit;
+};
+constexpr std::array kAliases{
+    UnitAlias{"radian", "rad"},     UnitAlias{"radians", "rad"},    UnitAlias{"degree", "deg"},
+    UnitAlias{"degrees", "deg"},    UnitAlias{"foot", "ft"},        UnitAlias{"feet", "ft"},
+    UnitAlias{"meter", "m"},        UnitAlias{"meters", "m"},       UnitAlias{"metre", "m"},
+    UnitAlias{"metres", "m"},       UnitAlias{"sec", "s"},          UnitAlias{"second", "s"},
+    UnitAlias{"seconds", "s"},      UnitAlias{"msec", "ms"},        UnitAlias{"minute", "min"},
+    UnitAlias{"minutes", "min"},    UnitAlias{"ft/sec", "ft/s"},    UnitAlias{"m/sec", "m/s"},
+    UnitAlias{"knot", "kt"},        UnitAlias{"knots", "kt"},       UnitAlias{"kts", "kt"},
+    UnitAlias{"kn", "kt"},          UnitAlias{"rad/sec", "rad/s"},  UnitAlias{"deg/sec", "deg/s"},
+    UnitAlias{"degps", "deg/s"},    UnitAlias{"dps", "deg/s"},      UnitAlias{"hz", "Hz"},
+    UnitAlias{"lb", "lbf"},         UnitAlias{"lbs", "lbf"},        UnitAlias{"newton", "N"},
+    UnitAlias{"newtons", "N"},      UnitAlias{"slugs", "slug"},     UnitAlias{"lb/ft^2", "psf"},
+    UnitAlias{"kelvin", "K"},
+};
+
 const UnitDef* find_unit(std::string_view name) {
+  for (const auto& a : kAliases)
+    if (a.spelling == name) name = a.unit;
   for (const auto& u : kUnits)
     if (u.name == name) return &u;
   return nullptr;
@@ -66,8 +88,24 @@ std::optional<Quantity> parse_quantity(std::string_view text) {
   auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || !std::isfinite(v)) return std::nullopt;
   std::string_view rest = trim(std::string_view(ptr, static_cast<size_t>(text.data() + text.size() - ptr)));
-  if (!rest.empty() && !find_unit(rest)) return std::nullopt;
-  return Quantity{v, std::string(rest)};
+  if (rest.empty()) return Quantity{v, ""};
+  const UnitDef* u = find_unit(rest);
+  if (!u) return std::nullopt;
+  return Quantity{v, std::string(u->name)};  // the canonical name: "degrees" reads as "deg"
+}
+
+bool starts_with_number(std::string_view text) {
+  text = trim(text);
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  double v = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  return ec == std::errc() && ptr != text.data();
+}
+
+std::string known_units() {
+  std::string out;
+  for (const auto& u : kUnits) out += (out.empty() ? "" : ", ") + std::string(u.name);
+  return out + " (also spelt out: degrees, feet, knots, rad/sec, ...)";
 }
 
 std::optional<double> convert_units(double value, std::string_view from, std::string_view to) {

@@ -13,8 +13,16 @@ struct Quantity {
   std::string unit;  // "" when the text had no unit
 };
 
-// "-2 deg" -> {-2, "deg"}; "0.5" -> {0.5, ""}; nullopt when not a number.
+// "-2 deg" -> {-2, "deg"}; "0.5" -> {0.5, ""}; nullopt when not a number or
+// the unit is unknown. Common spellings are accepted and give the canonical
+// unit: "2 degrees" -> {2, "deg"}, "3 rad/sec" -> {3, "rad/s"}, "5 knots" ->
+// {5, "kt"}.
 std::optional<Quantity> parse_quantity(std::string_view text);
+
+// True when the text starts with a number (a bad unit may follow).
+bool starts_with_number(std::string_view text);
+// Every known unit, for messages refusing an unknown one.
+std::string known_units();
 
 // Converts value from `from` to `to`; nullopt when either unit is unknown or
 // their dimensions differ. Known: rad deg; ft m nmi; s ms min; ft/s fps m/s kt

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "sim/input_file.h"
 #include "sim/input_error.h"
 #include "sim/units.h"
 
@@ -80,10 +81,15 @@ std::optional<std::string> unit_of_column(const std::string& column) {
 
 CsvSeries load_csv_series(const std::filesystem::path& path, const std::string& time_column,
                           const std::string& column, const std::string& unit) {
+  return parse_csv_series(read_input_file(path, "CSV file", kMaxCsvInputBytes), path.string(), time_column, column,
+                          unit);
+}
+
+CsvSeries parse_csv_series(const std::string& csv_text, const std::string& origin, const std::string& time_column,
+                           const std::string& column, const std::string& unit) {
   CsvSeries s;
-  s.file = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(SourcePlace{s.file, 0, 0}, "cannot open the CSV file");
+  s.file = origin;
+  std::istringstream in(csv_text);
 
   std::string line;
   int line_no = 0;
@@ -130,6 +136,15 @@ CsvSeries load_csv_series(const std::filesystem::path& path, const std::string& 
     return v;
   };
 
+  // 1e308 min is finite, but not in seconds: a converted value must stay finite.
+  auto scaled = [&](const Cell& c, const std::string& name, double scale) {
+    const double v = number(c, name) * scale;
+    if (!std::isfinite(v))
+      throw InputError(SourcePlace{s.file, line_no, c.column}, "column '" + name + "'",
+                       "a number that stays finite in the unit asked for", "'" + std::string(c.text) + "'");
+    return v;
+  };
+
   std::string previous_time;
   while (std::getline(in, line)) {
     ++line_no;
@@ -139,7 +154,7 @@ CsvSeries load_csv_series(const std::filesystem::path& path, const std::string& 
       throw InputError(SourcePlace{s.file, line_no, 0}, "CSV row",
                        std::to_string(header.size()) + " cells (as in the header)",
                        std::to_string(cells.size()));
-    const double t = number(cells[it], time_column) * t_scale;
+    const double t = scaled(cells[it], time_column, t_scale);
     if (!s.t_s.empty() && t < s.t_s.back())
       throw InputError(SourcePlace{s.file, line_no, cells[it].column},
                        "column '" + time_column + "'",
@@ -147,7 +162,7 @@ CsvSeries load_csv_series(const std::filesystem::path& path, const std::string& 
                        "'" + std::string(cells[it].text) + "'");
     previous_time = cells[it].text;
     s.t_s.push_back(t);
-    s.y.push_back(number(cells[iy], column) * y_scale);
+    s.y.push_back(scaled(cells[iy], column, y_scale));
   }
   if (s.t_s.empty())
     throw InputError(SourcePlace{s.file, header_line, 0}, "CSV data",

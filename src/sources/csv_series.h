@@ -41,6 +41,10 @@ std::optional<std::string> unit_of_column(const std::string& column);
 CsvSeries load_csv_series(const std::filesystem::path& file, const std::string& time_column,
                           const std::string& column, const std::string& unit);
 
+// The same from the text of a file; origin names it in messages.
+CsvSeries parse_csv_series(const std::string& csv_text, const std::string& origin, const std::string& time_column,
+                           const std::string& column, const std::string& unit);
+
 enum class Interpolation { linear, hold };
 enum class Outside { hold, zero };
 
