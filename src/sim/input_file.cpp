@@ -39,10 +39,10 @@ std::string read_input_file(const std::filesystem::path& path, const std::string
   // goes in the text, so both are in the message.
   const std::string named = named_at.file.empty() ? "" : " (named at " + named_at.str() + ")";
   auto refuse = [&](const std::string& found) {
-    throw InputError(SourcePlace{name, 0, 0}, what + named, "a readable regular file", found);
+    throw InputError(SourcePlace{name, 0, 0}, what + named, "a readable file", found);
   };
   const Fd f{::open(name.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
-  if (f.fd < 0) refuse(std::string("it cannot be opened: ") + std::strerror(errno));
+  if (f.fd < 0) refuse(std::string("cannot open it: ") + std::strerror(errno));
   struct stat st {};
   if (::fstat(f.fd, &st) != 0) refuse(std::string("it cannot be examined: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) refuse(kind_of(st.st_mode));

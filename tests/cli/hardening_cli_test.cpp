@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "support/run_pheagle.h"
+#include "support/text_lines.h"
 
 namespace {
 
@@ -28,12 +29,7 @@ fs::path temp_dir(const std::string& name) {
   return d;
 }
 
-std::vector<std::string> lines_of(const fs::path& p) {
-  std::ifstream f(p);
-  std::vector<std::string> out;
-  for (std::string l; std::getline(f, l);) out.push_back(l);
-  return out;
-}
+using pheagle::testing::lines_of;
 
 // A short batch flight of the shipped Navion, with extra arguments.
 pheagle::testing::CommandResult run_navion(const fs::path& out, const std::string& extra) {

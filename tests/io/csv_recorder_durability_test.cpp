@@ -14,18 +14,14 @@
 #include <thread>
 
 #include "io/csv_recorder.h"
+#include "support/text_lines.h"
 
 namespace pheagle {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> read_lines(const fs::path& p) {
-  std::ifstream f(p);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(f, l);) lines.push_back(l);
-  return lines;
-}
+using testing::lines_of;
 
 fs::path temp_file(const std::string& name) {
   const auto d = fs::temp_directory_path() / "pheagle_rec_durability";
@@ -42,10 +38,10 @@ TEST(CsvRecorderDurability, RowsReachTheFileWithinTheFlushPeriodWhileRecording) 
   rec.sample(1, 0.01);
   // Within the period the rows wait in the buffer (that is what keeps
   // recording cheap): only the header is in the file.
-  EXPECT_EQ(read_lines(path).size(), 1u);
+  EXPECT_EQ(lines_of(path).size(), 1u);
   std::this_thread::sleep_for(std::chrono::milliseconds(120));
   rec.sample(2, 0.02);  // the first row after the period hands the buffer over
-  const auto lines = read_lines(path);  // read by another stream: what a SIGKILL would leave
+  const auto lines = lines_of(path);  // read by another stream: what a SIGKILL would leave
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[3], "0.02,0");
 }
@@ -98,7 +94,7 @@ TEST(CsvRecorderDurability, AFullDiskKeepsOnlyWholeRowsAndReportsTheirCount) {
   }
   EXPECT_FALSE(rec.ok());
   EXPECT_NE(rec.error().find("File too large"), std::string::npos) << rec.error();
-  const auto lines = read_lines(path);
+  const auto lines = lines_of(path);
   ASSERT_GT(lines.size(), 1000u);
   EXPECT_LT(static_cast<long>(lines.size()) - 1, sampled);
   EXPECT_EQ(static_cast<long>(lines.size()) - 1, rec.rows());  // the count is the truth

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/input_error_text.h"
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -26,14 +28,7 @@ fs::path temp_dir() {
   return d;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string error_of(const std::function<void()>& f) { return testing::input_error_text(f); }
 
 TEST(InputFile, ARegularFileIsReadWhole) {
   const auto p = temp_dir() / "ok.txt";

@@ -4,6 +4,8 @@
 // reported as the misspelling instead of "found nothing".
 #include <gtest/gtest.h>
 
+#include "support/input_error_text.h"
+
 #include "sim/config.h"
 #include "sim/input_error.h"
 #include "sim/nearest_key.h"
@@ -12,14 +14,7 @@
 namespace pheagle {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return testing::input_error_text(f); }
 
 TEST(UnitSpellings, CommonSpellingsReadAsTheCanonicalUnit) {
   struct Case {
