@@ -70,7 +70,7 @@ TEST(HardeningCli, NonFilesAsInputsAreRefusedQuickly) {
   const auto dir = temp_dir("nonfiles");
   ASSERT_EQ(mkfifo((dir / "fifo.sad").c_str(), 0600), 0);
   const auto t0 = std::chrono::steady_clock::now();
-  for (const std::string sad : {"/dev/zero", (dir / "fifo.sad").string(), dir.string()}) {
+  for (const std::string& sad : {std::string("/dev/zero"), (dir / "fifo.sad").string(), dir.string()}) {
     const auto r = run_navion(dir / "o", "--set 'aircraft.sad=\"" + sad + "\"'");
     EXPECT_EQ(r.code, 2) << sad << "\n" << r.output;
     EXPECT_NE(r.output.find(sad), std::string::npos) << r.output;
