@@ -252,8 +252,10 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   if (!(s.dt_s > 0 && s.dt_s <= 1)) sim.fail("dt_s", "a step between 0 and 1 s", sim.describe("dt_s"));
   s.duration_s = sim.number("duration_s", 30, "s");
   if (!(s.duration_s >= 0)) sim.fail("duration_s", "a duration >= 0 s", sim.describe("duration_s"));
-  if (const StepCount n = step_count(s.duration_s, s.dt_s); !n.problem.empty())
-    sim.fail(sim.has("duration_s") ? "duration_s" : "dt_s", n.problem, sim.describe(sim.has("duration_s") ? "duration_s" : "dt_s"));
+  if (const StepCount n = step_count(s.duration_s, s.dt_s); !n.problem.empty()) {
+    const char* key = sim.has("duration_s") ? "duration_s" : "dt_s";  // blame what was written
+    sim.fail(key, n.problem, sim.describe(key));
+  }
   s.solver = parse_solver_kind(sim.choice("solver", {"euler", "ab2", "rk4"}, "rk4"));
   s.realtime = sim.boolean("realtime", false);
   s.time_scale = sim.number("time_scale", 1.0);
@@ -400,7 +402,15 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     const auto dot = c.signal.find('.');
     if (c.column == c.signal && dot != std::string::npos && port_count[c.signal.substr(dot + 1)] == 1)
       c.column = c.signal.substr(dot + 1);
-    s.diagram->find_signal_or_input(c.signal);  // unknown names fail at load, not at the first row
+    // Unknown names fail at load, not at the first row, and at the [record]
+    // line that wrote them (the diagram alone knows no file).
+    try {
+      s.diagram->find_signal_or_input(c.signal);
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      const std::string bare = msg.starts_with("<input>: ") ? msg.substr(9) : msg;
+      throw InputError(rec.place(rec.has("signals") ? "signals" : rec.has("extra") ? "extra" : ""), bare);
+    }
   }
   root.check_all_used();
   if (s.diagram->blocks().empty())
