@@ -25,8 +25,8 @@ TEST(AtmosphereNonFinite, NaNAltitudeGivesNaNAirSoTheRunCanNameIt) {
 }
 
 // Beyond the standard the state is held at its ends: the 1976 table's 86 km
-// row (T 186.87 K, p 0.37338 Pa, rho 6.958e-6 kg/m^3) and the -5 km base
-// (T 320.650 K, p 1.7768e5 Pa).
+// row (T 186.87 K, p 0.37338 Pa, rho 6.958e-6 kg/m^3) and its -5 km
+// geometric row (T 320.676 K, p 1.7776e5 Pa).
 TEST(AtmosphereNonFinite, InfiniteAndHugeAltitudesHoldThePublishedEndRows) {
   const Us76Atmosphere atm;
   for (double h : {kInf, 1e300, std::numeric_limits<double>::max()}) {
@@ -39,8 +39,8 @@ TEST(AtmosphereNonFinite, InfiniteAndHugeAltitudesHoldThePublishedEndRows) {
   EXPECT_NEAR(us76_molecular_weight_ratio(1e300), 0.999579, 1e-12);
   for (double h : {-kInf, -1e300}) {
     const AtmosphereSample s = atm.at_geometric_m(h);
-    EXPECT_NEAR(s.temperature_K, 320.650, 0.01) << h;
-    EXPECT_NEAR(s.pressure_Pa, 1.7768e5, 10) << h;
+    EXPECT_NEAR(s.temperature_K, 320.676, 0.001) << h;
+    EXPECT_NEAR(s.pressure_Pa, 1.7776e5, 10) << h;
   }
 }
 
