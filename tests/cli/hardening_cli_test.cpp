@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "support/run_pheagle.h"
 #include "support/text_lines.h"
@@ -30,6 +31,19 @@ fs::path temp_dir(const std::string& name) {
 }
 
 using pheagle::testing::lines_of;
+
+// Starts pheagle with these arguments, its output to /dev/null; the pid.
+pid_t spawn_pheagle(std::vector<std::string> args) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  std::vector<char*> argv{const_cast<char*>(PHEAGLE_BINARY)};
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  freopen("/dev/null", "w", stdout);
+  freopen("/dev/null", "w", stderr);
+  execv(PHEAGLE_BINARY, argv.data());
+  _exit(127);
+}
 
 // A short batch flight of the shipped Navion, with extra arguments.
 pheagle::testing::CommandResult run_navion(const fs::path& out, const std::string& extra) {
@@ -114,17 +128,9 @@ TEST(HardeningCli, ADottedKeyOf50000PartsIsRefusedNotAStackOverflow) {
 
 TEST(HardeningCli, FlyHeadlessExitsWithTheSignalLikeRun) {
   const auto out = temp_dir("fly_signal");
-  const pid_t pid = fork();
+  const pid_t pid = spawn_pheagle(
+      {"fly", shipped_scenario("fly_navion.toml"), "--headless", "--realtime", "--out", out.string(), "--duration", "60"});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string s = shipped_scenario("fly_navion.toml");
-    const std::string o = out.string();
-    freopen("/dev/null", "w", stdout);
-    freopen("/dev/null", "w", stderr);
-    execl(PHEAGLE_BINARY, PHEAGLE_BINARY, "fly", s.c_str(), "--headless", "--realtime", "--out", o.c_str(),
-          "--duration", "60", static_cast<char*>(nullptr));
-    _exit(127);
-  }
   std::this_thread::sleep_for(std::chrono::milliseconds(3000));
   kill(pid, SIGHUP);
   int status = 0;
@@ -137,17 +143,9 @@ TEST(HardeningCli, FlyHeadlessExitsWithTheSignalLikeRun) {
 // periodic flush handed over. At most 0.5 s of flight may be missing.
 TEST(HardeningCli, SigkillOfARealTimeRunLosesAtMostHalfASecond) {
   const auto out = temp_dir("sigkill");
-  const pid_t pid = fork();
+  const pid_t pid =
+      spawn_pheagle({"run", shipped_scenario("navion_straight_and_level.toml"), "--out", out.string(), "--realtime"});
   ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string s = shipped_scenario("navion_straight_and_level.toml");
-    const std::string o = out.string();
-    freopen("/dev/null", "w", stdout);
-    freopen("/dev/null", "w", stderr);
-    execl(PHEAGLE_BINARY, PHEAGLE_BINARY, "run", s.c_str(), "--out", o.c_str(), "--realtime",
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
   // The flight starts right after the recorder writes the header: that
   // instant is the flight's t = 0 on the wall clock (within a poll).
   const auto csv = out / "run.csv";

@@ -10,17 +10,13 @@
 
 #include "render/aircraft_model.h"
 #include "sim/input_error.h"
+#include "support/input_error_text.h"
 
 namespace pheagle {
 namespace {
 
 std::string error_of(const std::string& text) {
-  try {
-    check_obj_text(text, "m.obj");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::input_error_text([&] { check_obj_text(text, "m.obj"); });
 }
 
 const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n";

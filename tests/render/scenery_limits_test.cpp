@@ -8,17 +8,13 @@
 
 #include "render/scenery.h"
 #include "sim/input_error.h"
+#include "support/input_error_text.h"
 
 namespace pheagle {
 namespace {
 
 std::string error_of(const std::string& toml) {
-  try {
-    parse_scenery(toml, "s.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::input_error_text([&] { parse_scenery(toml, "s.toml"); });
 }
 
 std::string forests(int n, int trees) {
