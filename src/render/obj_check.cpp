@@ -130,7 +130,7 @@ class Checker {
                            : static_cast<unsigned long long>(-(i + 1)) < seen);
     if (!ok)
       fail(line_no_, t.column, std::string("face ") + name + " index",
-           fmt::format("1 to {} (the {}s in the file) or -1 to -{} (relative)", total, name, seen), t.text);
+           fmt::format("1 to {} (the {} count of the file) or -1 to -{} (relative)", total, name, seen), t.text);
   }
 
   std::string_view text_;

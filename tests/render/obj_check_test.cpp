@@ -31,7 +31,7 @@ TEST(ObjCheck, TheShippedModelPasses) {
 
 TEST(ObjCheck, AFaceIndexPastTheVerticesNamesItsLineAndColumn) {
   const std::string e = error_of(kTriangle + "f 1 2 3\nf 1 2 99\n");
-  EXPECT_NE(e.find("m.obj:7:9"), std::string::npos) << e;
+  EXPECT_NE(e.find("m.obj:7:7"), std::string::npos) << e;  // the "99" of "f 1 2 99"
   EXPECT_NE(e.find("1 to 3"), std::string::npos) << e;
   EXPECT_NE(e.find("found 99"), std::string::npos) << e;
 }
