@@ -13,6 +13,7 @@ endif()
 option(PHEAGLE_SANITIZE "Build with AddressSanitizer and UBSan (debug test build)" OFF)
 option(PHEAGLE_BUILD_TESTS "Build the test suite" ON)
 option(PHEAGLE_BUILD_BENCH "Build the benchmarks" ON)
+option(PHEAGLE_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang; ASan + UBSan everywhere)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -27,6 +28,15 @@ target_compile_options(pheagle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
   -Wno-restrict)
 if(PHEAGLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PHEAGLE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PHEAGLE_FUZZ needs clang: CC=clang CXX=clang++ cmake ... (scripts/fuzz.sh does this)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -74,3 +84,7 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, fonts-dejavu-core")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 include(CPack)
+
+if(PHEAGLE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

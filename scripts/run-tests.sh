@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The tests: set up, build, run every test (under a virtual X server, so the
 # SDL2 window tests run on headless machines), then the core tests again in a
-# debug build with AddressSanitizer and UBSan.
+# debug build with AddressSanitizer and UBSan (PHEAGLE_FUZZ_SMOKE=1 adds a
+# fuzz smoke of every input format, scripts/fuzz.sh --smoke).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/setup.sh" "$root/build"
@@ -25,4 +26,11 @@ if [ "${PHEAGLE_SKIP_SANITIZE:-0}" != 1 ]; then
   cmake --build "$asan" -j "$jobs" --target sim_tests fdm_tests control_tests sources_tests io_tests net_tests
   export ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$root/tests/lsan.supp"
   run_ctest "$asan" -L "sim|fdm|control|sources|io|net"
+fi
+if [ "${PHEAGLE_FUZZ_SMOKE:-0}" = 1 ]; then
+  # A bounded libFuzzer smoke of every input format (a few thousand runs
+  # each, at most ~20 s per harness); needs clang. Not yet part of CI: the
+  # harnesses have not been built and timed on the CI machine (issue 12).
+  # Long campaigns: scripts/fuzz.sh.
+  "$root/scripts/fuzz.sh" --smoke
 fi

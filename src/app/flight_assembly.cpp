@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "app/scenario_recording.h"
+#include "sim/output_path.h"
 
 namespace pheagle {
 
@@ -13,7 +14,7 @@ void assemble_flight(AssembledFlight& f, const std::string& file, const std::vec
   f.scenario = load_scenario(file, parsed);
   Scenario& sc = f.scenario;
   f.out = o.out;
-  std::filesystem::create_directories(f.out);
+  prepare_output_folder(f.out, o.out_named_by);
   std::ofstream(f.out / "scenario.toml") << "# The scenario as flown: " << file << "\n" << sc.config.to_toml() << "\n";
 
   f.sim = std::make_unique<Simulation>(sc.diagram, sc.solver);
@@ -21,7 +22,8 @@ void assemble_flight(AssembledFlight& f, const std::string& file, const std::vec
   f.session = std::make_unique<FlightSession>(*f.sim, sc.vehicle, o.commands);
   if (o.record && sc.record.enabled && !sc.record.columns.empty()) {
     f.recorder = std::make_unique<SwitchableRecorder>(f.out / sc.record.file, recorded_signals(f.sim->diagram(), sc.record),
-                                                      record_every_steps(sc.record, sc.dt_s, file), o.keep_existing_files);
+                                                      record_every_steps(sc.record, sc.dt_s, file), o.keep_existing_files,
+                                                      sc.record.flush_period_s);
     f.session->add_observer(f.recorder.get());
     f.session->set_recording(f.recorder.get());
   }

@@ -17,6 +17,7 @@ namespace pheagle {
 
 struct FlightAssemblyOptions {
   std::filesystem::path out;         // run.csv, scenario.toml; made when missing
+  std::string out_named_by = "--out";  // for the message when `out` cannot be made
   bool record = true;                // false: no recorder (--no-record)
   bool keep_existing_files = false;  // a later flight beside an earlier one's files
   CommandQueue* commands = nullptr;  // a queue that outlives the flight (the window's)

@@ -11,6 +11,8 @@
 #include "fdm/sad_file.h"
 #include "app/trim_scenario.h"
 #include "sim/data_dir.h"
+#include "sim/output_path.h"
+#include "sim/run_limits.h"
 #include "sim/subsystem_ports.h"
 #include "sources/input_source.h"
 
@@ -51,7 +53,7 @@ std::filesystem::path resolve_sad(const Config& aircraft, const LoadContext& loa
 // altitude is the SAD density (how the thesis trimmed the Navion). A SAD
 // describes one flight condition; this keeps its trim point a trim point.
 Config default_atmosphere(const Config& aircraft, const LoadContext& load, const std::string& origin) {
-  const SadData sad = load_sad_file(resolve_sad(aircraft, load));
+  const SadData sad = load_sad_file(resolve_sad(aircraft, load), aircraft.place("sad"));
   return Config::parse(fmt::format("match_density_slugft3 = {:.17g}\nmatch_alt_ft = {:.17g}\n",
                                    sad.density_slugft3, sad.alt_ft),
                        origin + " (the SAD's atmosphere)");
@@ -79,7 +81,7 @@ void add_subsystem(DiagramBuilder& builder, const std::string& name, const Confi
   if (depth > 8) table.fail("file", "subsystems nested at most 8 deep", "deeper nesting (a file including itself?)");
   std::filesystem::path file = table.string("file");
   if (file.is_relative()) file = load.scenario_dir / file;
-  Config sub = Config::load_file(file);
+  Config sub = Config::load_file(file, table.place("file"));
   if (table.has("set")) {
     const Config set = table.table("set");
     for (const auto& key : set.keys()) {
@@ -152,7 +154,7 @@ Config with_included_model(const Config& table, const LoadContext& load) {
   if (!path)
     table.fail("include", "a model file in " + load.aircraft_dir.string() + " or beside the scenario",
                "\"" + inc.string() + "\" (no such file)");
-  Config merged = Config::load_file(*path);
+  Config merged = Config::load_file(*path, table.place("include"));
   merged.merge_from(table);  // values keep their own file and line for messages
   for (const auto& k : table.keys()) table.mark_used(k);
   merged.mark_used("include");
@@ -244,6 +246,10 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   if (!(s.dt_s > 0 && s.dt_s <= 1)) sim.fail("dt_s", "a step between 0 and 1 s", sim.describe("dt_s"));
   s.duration_s = sim.number("duration_s", 30, "s");
   if (!(s.duration_s >= 0)) sim.fail("duration_s", "a duration >= 0 s", sim.describe("duration_s"));
+  if (const StepCount n = step_count(s.duration_s, s.dt_s); !n.problem.empty()) {
+    const char* key = sim.has("duration_s") ? "duration_s" : "dt_s";  // blame what was written
+    sim.fail(key, n.problem, sim.describe(key));
+  }
   s.solver = *parse_solver_kind(sim.choice("solver", {"euler", "ab2", "rk4"}, "rk4"));
   s.realtime = sim.boolean("realtime", false);
   // The block the views, the HUD and reposition follow.
@@ -380,6 +386,11 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   s.record.rate_hz = rec.number("rate_hz", 0.0, "");
   if (s.record.rate_hz < 0) rec.fail("rate_hz", "a rate >= 0 (0 = every step)", rec.describe("rate_hz"));
   s.record.file = rec.string("file", "run.csv");
+  if (!is_confined_relative_path(s.record.file))
+    rec.fail("file", "a relative path inside the output folder (not absolute, no '..')", rec.describe("file"));
+  s.record.flush_period_s = rec.number("flush_period_s", 0.25, "s");
+  if (!(s.record.flush_period_s >= 0.001 && s.record.flush_period_s <= 60))
+    rec.fail("flush_period_s", "a period from 0.001 to 60 s", rec.describe("flush_period_s"));
   auto add_column = [&](const std::string& signal) {
     auto dot = signal.find('.');
     s.record.columns.push_back(RecordColumn{dot == std::string::npos ? signal : signal, signal});
@@ -409,9 +420,20 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     const auto dot = c.signal.find('.');
     if (c.column == c.signal && dot != std::string::npos && port_count[c.signal.substr(dot + 1)] == 1)
       c.column = c.signal.substr(dot + 1);
-    s.diagram->find_signal_or_input(c.signal);  // unknown names fail at load, not at the first row
+    // Unknown names fail at load, not at the first row, and at the [record]
+    // line that wrote them (the diagram alone knows no file).
+    try {
+      s.diagram->find_signal_or_input(c.signal);
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      const std::string bare = msg.starts_with("<input>: ") ? msg.substr(9) : msg;
+      throw InputError(rec.place(rec.has("signals") ? "signals" : rec.has("extra") ? "extra" : ""), bare);
+    }
   }
   root.check_all_used();
+  if (s.diagram->blocks().empty())
+    throw InputError(SourcePlace{origin, 0, 0}, "scenario", "an [aircraft], [inputs] or [blocks] to fly",
+                     "none: an empty scenario would fly nothing");
   s.config = root;
   return s;
 }

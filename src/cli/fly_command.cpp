@@ -18,6 +18,7 @@
 #include "cli/subcommands.h"
 #include "io/joystick_source.h"
 #include "sim/data_dir.h"
+#include "sim/exit_codes.h"
 #include "sim/stop_request.h"
 
 #ifdef PHEAGLE_HAVE_RENDER
@@ -95,7 +96,7 @@ int fly_in_window(const FlyArgs& a, const std::string& file) {
                r.flights, r.frames, r.latency.mean_ms, r.latency.p99_ms, r.latency.max_ms, r.latency.samples, r.screenshots,
                r.screenshots ? " in " + r.screenshot_dir.string() : "");
   for (const auto& f : r.recordings) spdlog::info("recorded {}", f);
-  return r.frozen ? 3 : 0;
+  return flight_exit_code(false, r.frozen, stop_flag().load());
 }
 #endif
 
@@ -110,6 +111,7 @@ int fly(const FlyArgs& a) {
   FlightAssemblyOptions fo;
   fo.out = a.out_dir.empty() ? std::filesystem::path("runs") / std::filesystem::path(file).stem()
                              : std::filesystem::path(a.out_dir);
+  fo.out_named_by = a.out_dir.empty() ? "the default output folder" : "--out";
   fo.record = !a.no_record;
   AssembledFlight flight;
   assemble_flight(flight, file, a.sets, fo);
@@ -170,7 +172,10 @@ int fly(const FlyArgs& a) {
   spdlog::info("rendered {} frames to {}", n, o.frames_dir);
 #endif
   if (recorder) spdlog::info("recorded {} rows to {}", recorder->rows(), std::string(recorder->file()));
-  return r.frozen ? 3 : 0;
+  const bool recording_failed = recorder && !recorder->error().empty();
+  if (recording_failed) spdlog::error("the recording failed: {}", recorder->error());
+  // Like `run`: a flight a signal ended says so in its status.
+  return flight_exit_code(recording_failed, r.frozen, stop_flag().load());
 }
 
 }  // namespace

@@ -14,6 +14,9 @@
 #include "app/scenario_recording.h"
 #include "sim/executive.h"
 #include "app/scenario.h"
+#include "sim/exit_codes.h"
+#include "sim/output_path.h"
+#include "sim/run_limits.h"
 #include "sim/snapshot_source.h"
 #include "sim/stop_request.h"
 #ifdef PHEAGLE_HAVE_RENDER
@@ -61,7 +64,7 @@ int run_scenario(const RunArgs& a) {
   Scenario sc = load_scenario(a.scenario, overrides);
   const std::filesystem::path out =
       a.out_dir.empty() ? std::filesystem::path("runs") / std::filesystem::path(a.scenario).stem() : std::filesystem::path(a.out_dir);
-  std::filesystem::create_directories(out);
+  prepare_output_folder(out, a.out_dir.empty() ? "the default output folder" : "--out");
   {
     std::ofstream f(out / "scenario.toml");
     f << "# The scenario as flown (after --set overrides): " << a.scenario << "\n" << sc.config.to_toml() << "\n";
@@ -83,7 +86,12 @@ int run_scenario(const RunArgs& a) {
   std::unique_ptr<CsvRecorder> recorder;
   if (sc.record.enabled && !a.no_record) {
     const int every = record_every_steps(sc.record, sc.dt_s, a.scenario);
-    recorder = std::make_unique<CsvRecorder>(out / sc.record.file, recorded_signals(sim.diagram(), sc.record), every);
+    int columns = 0;
+    for (const auto& c : recorded_signals(sim.diagram(), sc.record)) columns += c.signal.size;
+    check_recording_fits(out / sc.record.file,
+                         estimated_csv_bytes(step_count(sc.duration_s, sc.dt_s).steps / every + 1, columns));
+    recorder = std::make_unique<CsvRecorder>(out / sc.record.file, recorded_signals(sim.diagram(), sc.record), every,
+                                             sc.record.flush_period_s);
     observers.push_back(recorder.get());
   }
 
@@ -122,7 +130,10 @@ int run_scenario(const RunArgs& a) {
   opt.progress = !a.quiet && isatty(STDOUT_FILENO) && !opt.realtime;
   if (!a.quiet) spdlog::info("{}: {} s at dt {} s ({}){}", sc.title, sc.duration_s, sc.dt_s, to_string(sc.solver), opt.realtime ? ", real time" : "");
   const RunReport r = run_simulation(sim, observers, opt, stop_flag());
-  if (recorder) recorder->close();
+  const bool recording_failed = recorder && !recorder->close();
+  if (recording_failed)
+    spdlog::error("the recording failed: {}; {} whole rows are in {}", recorder->error(), recorder->rows(),
+                  recorder->path().string());
   if (!a.quiet) {
     spdlog::info("{}", describe(r));
     if (recorder) spdlog::info("recorded {} rows to {}", recorder->rows(), recorder->path().string());
@@ -134,14 +145,11 @@ int run_scenario(const RunArgs& a) {
                                a.video.empty() ? "" : " and " + a.video);
   }
 #endif
-  if (a.plot && recorder) write_run_plots(recorder->path(), out, sc.title);
-  if (r.frozen) {
+  if (a.plot && recorder && !recording_failed) write_run_plots(recorder->path(), out, sc.title);
+  if (r.frozen)
     spdlog::error("the simulation froze at t = {:.3f} s: {} became NaN or infinite (the recording holds every row before)",
                   sim.time_s(), sim.frozen_reason());
-    return 3;
-  }
-  if (r.stopped_by_signal) return 128 + r.stopped_by_signal;
-  return 0;
+  return flight_exit_code(recording_failed, r.frozen, r.stopped_by_signal);
 }
 
 }  // namespace
