@@ -42,6 +42,7 @@ enum class OutputMeaning {
 
 class BlockContext {
  public:
+  BlockContext() = default;
   double t_s() const { return t_s_; }
   // True at a step boundary, false inside a solver stage.
   bool major() const { return major_; }

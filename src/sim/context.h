@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/block_context.h"
 #include "sim/random_stream.h"
 
 namespace pheagle {
@@ -24,6 +25,13 @@ class Diagram;
 
 class Context {
  public:
+  Context() = default;
+  // A context's block views point into its own arrays: copy a run with
+  // copy_run_from, never by copying the object (moving keeps the arrays).
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+  Context(Context&&) = default;
+
   long step_index = 0;        // time is step_index * dt: it never accumulates rounding
   bool frozen = false;        // a non-finite value stopped the run (frozen_state says where)
   int frozen_state = -1;      // first continuous state found non-finite, -1 = a derivative/output
@@ -35,6 +43,10 @@ class Context {
   std::vector<double> cache;           // every block's declared cache slots
   std::vector<RandomStream> random;    // every block's declared random streams
   std::vector<void*> hosts;            // host bindings (not part of a run's state)
+
+  // One view per block, pointing into the arrays above (Diagram::make_context):
+  // an evaluation only sets time, stage and state before each hook.
+  std::vector<BlockContext> views;
 
   // Solver: f(t_n, x_n), the multistep history, and scratch for the stages.
   std::vector<double> f, f_prev;

@@ -33,15 +33,15 @@ std::unique_ptr<Context> Diagram::make_context(std::uint64_t seed) const {
   c->guard.f.assign(nx, 0.0);
   c->guard.f_prev.assign(nx, 0.0);
   c->guard.random = c->random;
+  c->views.reserve(slots_.size());
+  for (const Slot& s : slots_) c->views.push_back(make_view(*c, s));
   refresh_derived(*c);
   return c;
 }
 
-BlockContext Diagram::view(Context& c, const Slot& s, double t_s, const double* x, bool major) const {
+BlockContext Diagram::make_view(Context& c, const Slot& s) const {
   BlockContext v;
-  v.t_s_ = t_s;
-  v.major_ = major;
-  v.x_ = x + s.x_offset;
+  v.x_ = c.x.data() + s.x_offset;
   v.xd_ = c.xd.data() + s.xd_offset;
   v.signals_ = c.signals.data();
   v.params_ = c.params.data();
@@ -55,15 +55,25 @@ BlockContext Diagram::view(Context& c, const Slot& s, double t_s, const double* 
   return v;
 }
 
+const BlockContext& Diagram::view(Context& c, size_t slot, double t_s, const double* x, bool major) const {
+  BlockContext& v = c.views[slot];
+  v.t_s_ = t_s;
+  v.major_ = major;
+  v.x_ = x + slots_[slot].x_offset;
+  return v;
+}
+
 void Diagram::refresh_derived(Context& c) const {
-  for (const auto& s : slots_) s.block->on_params_changed(view(c, s, 0.0, c.x.data(), true));
+  for (size_t i = 0; i < slots_.size(); ++i) slots_[i].block->on_params_changed(view(c, i, 0.0, c.x.data(), true));
 }
 
 void Diagram::initialize(Context& c) const {
   std::fill(c.x.begin(), c.x.end(), 0.0);
   std::fill(c.xd.begin(), c.xd.end(), 0.0);
-  for (const auto& s : slots_)
-    s.block->initialize(view(c, s, 0.0, c.x.data(), true), c.x.data() + s.x_offset, c.xd.data() + s.xd_offset);
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    const Slot& s = slots_[i];
+    s.block->initialize(view(c, i, 0.0, c.x.data(), true), c.x.data() + s.x_offset, c.xd.data() + s.xd_offset);
+  }
   std::copy(c.xd.begin(), c.xd.end(), c.xd_next.begin());
   for (size_t i = 0; i < c.random.size(); ++i) c.random[i].seed(c.seed, i);
 }
@@ -72,20 +82,20 @@ void Diagram::initialize(Context& c) const {
 
 void Diagram::evaluate_outputs(Context& c, double t_s, const double* x, bool major) const {
   for (int i : major ? state_phase_ : state_phase_minor_) {
-    const Slot& s = slots_[static_cast<size_t>(i)];
-    s.block->calc_state_outputs(view(c, s, t_s, x, major));
+    const auto k = static_cast<size_t>(i);
+    slots_[k].block->calc_state_outputs(view(c, k, t_s, x, major));
   }
   for (int i : major ? direct_phase_ : direct_phase_minor_) {
-    const Slot& s = slots_[static_cast<size_t>(i)];
-    s.block->calc_direct_outputs(view(c, s, t_s, x, major));
+    const auto k = static_cast<size_t>(i);
+    slots_[k].block->calc_direct_outputs(view(c, k, t_s, x, major));
   }
 }
 
 void Diagram::evaluate(Context& c, double t_s, const double* x, double* xdot, bool major) const {
   evaluate_outputs(c, t_s, x, major);
   for (int i : derivative_blocks_) {
-    const Slot& s = slots_[static_cast<size_t>(i)];
-    s.block->calc_derivatives(view(c, s, t_s, x, major), xdot + s.x_offset);
+    const auto k = static_cast<size_t>(i);
+    slots_[k].block->calc_derivatives(view(c, k, t_s, x, major), xdot + slots_[k].x_offset);
   }
 }
 
@@ -93,7 +103,7 @@ void Diagram::update_discrete(Context& c, double t_s, long step_index) const {
   for (int i : discrete_blocks_) {
     const Slot& s = slots_[static_cast<size_t>(i)];
     if (step_index % s.block->update_every() != 0) continue;
-    s.block->calc_update(view(c, s, t_s, c.x.data(), true), c.xd_next.data() + s.xd_offset);
+    s.block->calc_update(view(c, static_cast<size_t>(i), t_s, c.x.data(), true), c.xd_next.data() + s.xd_offset);
   }
 }
 
@@ -253,7 +263,7 @@ void Diagram::set_param(Context& c, std::string_view block, std::string_view par
                      std::to_string(info.size()) + " values", std::to_string(values.size()));
   std::copy(values.begin(), values.end(),
             c.params.begin() + param_offsets_[static_cast<size_t>(s.param_table + p)]);
-  s.block->on_params_changed(view(c, s, 0.0, c.x.data(), true));
+  s.block->on_params_changed(view(c, static_cast<size_t>(si), 0.0, c.x.data(), true));
 }
 
 std::span<const double> Diagram::param(const Context& c, std::string_view block, std::string_view param) const {

@@ -159,7 +159,10 @@ class Diagram {
     int in_table = 0, out_table = 0, param_table = 0;  // minor_wanted_ shares out_table
     int cache_offset = 0, random_offset = 0, host_offset = 0;
   };
-  BlockContext view(Context& c, const Slot& s, double t_s, const double* x, bool major) const;
+  // The block's view of c, its array pointers set up once (make_context),
+  // with time, stage and state of this call.
+  const BlockContext& view(Context& c, size_t slot, double t_s, const double* x, bool major) const;
+  BlockContext make_view(Context& c, const Slot& s) const;
   int slot_of(std::string_view block) const;  // -1 when absent
   std::string resolve_alias(std::string_view name) const;
 

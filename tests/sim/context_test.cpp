@@ -182,9 +182,10 @@ TEST(Context, ANonFiniteStageUndoesTheWholeStep) {
   EXPECT_TRUE(sim.frozen());
   EXPECT_EQ(sim.frozen_reason(), "a non-finite derivative");
   // States, discrete states, derivative, random stream: all as before the step.
-  Context expected(*last_good);
-  expected.frozen = true;
-  EXPECT_TRUE(sim.context().same_run_as(expected));
+  auto expected = sim.diagram().make_context();
+  expected->copy_run_from(*last_good);
+  expected->frozen = true;
+  EXPECT_TRUE(sim.context().same_run_as(*expected));
   EXPECT_FALSE(sim.step()) << "a frozen run stays frozen";
 }
 
