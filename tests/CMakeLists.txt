@@ -14,7 +14,7 @@ function(pheagle_area_tests area)
   target_compile_definitions(${area}_tests PRIVATE
     PHEAGLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PHEAGLE_BINARY="$<TARGET_FILE:pheagle>")
-  if(area STREQUAL "cli" OR area STREQUAL "analysis")
+  if(area STREQUAL "cli" OR area STREQUAL "analysis" OR area STREQUAL "batch")
     add_dependencies(${area}_tests pheagle)  # these tests run the executable
   endif()
   set(props LABELS ${area})
@@ -34,6 +34,7 @@ pheagle_area_tests(sources)
 pheagle_area_tests(io)
 pheagle_area_tests(analysis)
 pheagle_area_tests(cli)
+pheagle_area_tests(batch)
 if(TARGET pheagle_render)
   pheagle_area_tests(render)
   if(TARGET render_tests)

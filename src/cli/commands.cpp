@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add_joystick_command(app, action);
   add_analysis_commands(app, action);
   add_plot_command(app, action);
+  add_batch_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,5 +15,6 @@ void add_fly_command(CLI::App& app, std::function<int()>& action);      // pheag
 void add_joystick_command(CLI::App& app, std::function<int()>& action); // pheagle joystick
 void add_analysis_commands(CLI::App& app, std::function<int()>& action);  // trim linearize modes sweep identify rootlocus
 void add_plot_command(CLI::App& app, std::function<int()>& action);       // pheagle plot
+void add_batch_command(CLI::App& app, std::function<int()>& action);      // pheagle batch, batch merge
 
 }  // namespace pheagle::cli
