@@ -16,5 +16,6 @@ void add_joystick_command(CLI::App& app, std::function<int()>& action); // pheag
 void add_analysis_commands(CLI::App& app, std::function<int()>& action);  // trim linearize modes sweep identify rootlocus
 void add_plot_command(CLI::App& app, std::function<int()>& action);       // pheagle plot
 void add_cab_commands(CLI::App& app, std::function<int()>& action);       // pheagle cab, io-node
+void add_batch_command(CLI::App& app, std::function<int()>& action);      // pheagle batch, batch merge
 
 }  // namespace pheagle::cli
