@@ -29,7 +29,7 @@ void BM_SixdofWithCsvRowEveryStep(benchmark::State& state) {
   const auto start = sim.save();
   long n = 0;
   for (auto _ : state) {
-    if (!sim.step() || sim.step_index() > 1'000'000) sim.restore(start);  // stay in the flight envelope
+    if (!sim.step() || sim.step_index() > 1'000'000) sim.restore(*start);  // stay in the flight envelope
     rec.on_step(sim);
     ++n;
   }

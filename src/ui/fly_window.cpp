@@ -92,7 +92,7 @@ FlyWindow::~FlyWindow() {
   try {
     stop();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pheagle: fly window: %s\n", e.what());
+    spdlog::error("fly window: {}", e.what());
   }
 }
 
@@ -358,7 +358,7 @@ void FlyWindow::thread_main(std::shared_ptr<std::promise<void>> ready) {
             last_shot_ = path;
             screenshots_.fetch_add(1);
           } else {
-            std::fprintf(stderr, "pheagle: cannot write screenshot %s\n", path.c_str());
+            spdlog::error("cannot write screenshot {}", path);
           }
         });
       }

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <spdlog/spdlog.h>
+
 #include "hud/hud_layout.h"
 #include "view/frame_renderer.h"
 #include "render/osmesa_context.h"
@@ -66,7 +68,7 @@ OffscreenRun::~OffscreenRun() {
   try {
     finish();
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "pheagle: off-screen frames: %s\n", e.what());
+    spdlog::error("off-screen frames: {}", e.what());
   }
 }
 
