@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "support/run_pheagle.h"
+#include "support/temp_dir.h"
 #include <sys/wait.h>
 
 #include <array>
@@ -23,12 +24,7 @@ Result run(const std::string& args) { return pheagle::testing::run_pheagle(args)
 
 std::string scenario(const std::string& name) { return pheagle::testing::shipped_scenario(name); }
 
-fs::path temp_dir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("pheagle_analysis_cli_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return pheagle::testing::empty_temp_dir("analysis_cli_" + name); }
 
 nlohmann::json read_json(const fs::path& p) {
   std::ifstream f(p);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "support/run_pheagle.h"
+#include "support/temp_dir.h"
 #include "support/text_lines.h"
 
 namespace {
@@ -23,12 +24,7 @@ namespace fs = std::filesystem;
 using pheagle::testing::run_pheagle;
 using pheagle::testing::shipped_scenario;
 
-fs::path temp_dir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("pheagle_harden_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return pheagle::testing::empty_temp_dir("harden_" + name); }
 
 using pheagle::testing::lines_of;
 

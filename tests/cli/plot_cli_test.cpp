@@ -26,6 +26,7 @@
 #pragma GCC diagnostic pop
 
 #include "support/run_pheagle.h"
+#include "support/temp_dir.h"
 #include "support/svg_text.h"
 
 namespace {
@@ -34,12 +35,7 @@ namespace fs = std::filesystem;
 using pheagle::testing::run_pheagle;
 using pheagle::testing::shipped_scenario;
 
-fs::path temp_dir(const std::string& name) {
-  auto d = fs::temp_directory_path() / ("pheagle_plot_cli_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return pheagle::testing::empty_temp_dir("plot_cli_" + name); }
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
