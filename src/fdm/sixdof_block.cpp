@@ -183,14 +183,7 @@ constexpr double kPi = std::numbers::pi;
 
 std::filesystem::path resolve_sad(const Config& params, const LoadContext& load) {
   const std::filesystem::path name = params.string("sad", "navion.sad");
-  for (const auto& dir : {load.aircraft_dir, load.scenario_dir})
-    if (!dir.empty() && std::filesystem::exists(dir / name)) return dir / name;
-  if (std::filesystem::exists(name)) return name;
-#ifdef PHEAGLE_SOURCE_DIR
-  // A LoadContext without folders (help, tests): the project's own aircraft.
-  const std::filesystem::path own = std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft" / name;
-  if (load.aircraft_dir.empty() && std::filesystem::exists(own)) return own;
-#endif
+  if (auto found = find_model_file(name, load)) return *found;
   params.fail("sad",
               "a SAD file in the aircraft folder (" + load.aircraft_dir.string() +
                   ") or beside the scenario",
@@ -205,7 +198,7 @@ double finite_number(const Config& params, const char* key, double fallback, con
 
 std::unique_ptr<Block> make_sixdof(const std::string& name, const Config& params,
                                    const LoadContext& load) {
-  const SadData sad = load_sad_file(resolve_sad(params, load));
+  const SadData sad = load_sad_file(resolve_sad(params, load), params.place("sad"));
   // thrust_model = "none": no thrust of the 6-DOF's own (a propeller block
   // feeds force_body_lbf instead); "trim" (default): the SAD law below.
   const bool no_thrust = params.choice("thrust_model", {"trim", "none"}, "trim") == "none";
