@@ -18,20 +18,7 @@ CsvReplay::CsvReplay(std::string name, CsvSeries series, CsvReplayOptions option
 // The playback of SeriesCursor::at (sources/csv_series.h), with the cursor
 // passed in: the block is shared by every run, the cursor is a run's.
 double CsvReplay::at(double tau_s, std::size_t& i) const {
-  const std::vector<double>& t = series_.t_s;
-  const std::vector<double>& y = series_.y;
-  const std::size_t n = t.size();
-  if (tau_s < t.front()) return options_.before == Outside::hold ? y.front() : 0.0;
-  if (tau_s > t.back()) return options_.after == Outside::hold ? y.back() : 0.0;
-  if (tau_s == t.back()) return y.back();
-  // Now t_0 <= tau < t_n-1, so n >= 2 and some i in [0, n-2] has t_i <= tau < t_i+1.
-  if (i + 1 >= n) i = 0;  // a cursor from a fresh context is 0; anything else is a valid i
-  while (tau_s >= t[i + 1]) ++i;
-  while (tau_s < t[i]) --i;
-  PHEAGLE_ASSERT(i + 1 < n);
-  if (options_.interpolation == Interpolation::hold) return y[i];
-  const double f = (tau_s - t[i]) / (t[i + 1] - t[i]);
-  return y[i] + (y[i + 1] - y[i]) * f;
+  return sample_series(series_.t_s, series_.y, tau_s, options_.interpolation, options_.before, options_.after, i);
 }
 
 void CsvReplay::calc_state_outputs(const BlockContext& c) const {

@@ -176,18 +176,24 @@ SeriesCursor::SeriesCursor(const CsvSeries& series, Interpolation interpolation,
   PHEAGLE_ASSERT(!t_.empty() && t_.size() == y_.size());
 }
 
-double SeriesCursor::at(double t_s) {
-  const size_t n = t_.size();
-  if (t_s < t_.front()) return before_ == Outside::hold ? y_.front() : 0.0;
-  if (t_s > t_.back()) return after_ == Outside::hold ? y_.back() : 0.0;
-  if (t_s == t_.back()) return y_.back();
+double sample_series(const std::vector<double>& t, const std::vector<double>& y, double t_s,
+                     Interpolation interpolation, Outside before, Outside after, size_t& i) {
+  const size_t n = t.size();
+  if (t_s < t.front()) return before == Outside::hold ? y.front() : 0.0;
+  if (t_s > t.back()) return after == Outside::hold ? y.back() : 0.0;
+  if (t_s == t.back()) return y.back();
   // Now t_0 <= t < t_n-1, so n >= 2 and some i in [0, n-2] has t_i <= t < t_i+1.
-  while (t_s >= t_[i_ + 1]) ++i_;
-  while (t_s < t_[i_]) --i_;
-  PHEAGLE_ASSERT(i_ + 1 < n);
-  if (interpolation_ == Interpolation::hold) return y_[i_];
-  const double f = (t_s - t_[i_]) / (t_[i_ + 1] - t_[i_]);
-  return y_[i_] + (y_[i_ + 1] - y_[i_]) * f;
+  if (i + 1 >= n) i = 0;
+  while (t_s >= t[i + 1]) ++i;
+  while (t_s < t[i]) --i;
+  PHEAGLE_ASSERT(i + 1 < n);
+  if (interpolation == Interpolation::hold) return y[i];
+  const double f = (t_s - t[i]) / (t[i + 1] - t[i]);
+  return y[i] + (y[i + 1] - y[i]) * f;
+}
+
+double SeriesCursor::at(double t_s) {
+  return sample_series(t_, y_, t_s, interpolation_, before_, after_, i_);
 }
 
 }  // namespace pheagle

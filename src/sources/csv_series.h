@@ -48,6 +48,13 @@ CsvSeries parse_csv_series(const std::string& csv_text, const std::string& origi
 enum class Interpolation { linear, hold };
 enum class Outside { hold, zero };
 
+// The series at time t_s, searching from the interval index `i` (the last
+// call's; 0 for a fresh start) and leaving it at the interval used: a
+// sequence of nearby times costs a step or two each. The one look-up of a
+// recorded series (SeriesCursor, the csv_replay block's per-run cursor).
+double sample_series(const std::vector<double>& t, const std::vector<double>& y, double t_s,
+                     Interpolation interpolation, Outside before, Outside after, size_t& i);
+
 class SeriesCursor {
  public:
   SeriesCursor(const CsvSeries& series, Interpolation interpolation, Outside before,
