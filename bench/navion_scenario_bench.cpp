@@ -5,6 +5,7 @@
 //   build/bench/navion_scenario_bench --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
+#include <array>
 #include <filesystem>
 
 #include "fdm/atmosphere_block.h"
@@ -95,6 +96,57 @@ void BM_BareRk4WithAtmosphere(benchmark::State& state) {
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BareRk4WithAtmosphere);
+
+// As above, plus what the scenario's step also computes once a step for
+// whoever reads it (recorder, HUD, publishers): the 6-DOF's outputs at the
+// new state (Euler angles, alpha, beta, airspeed, NED velocity). The
+// scenario evaluates these at every step boundary; a fair "same arithmetic
+// by hand" includes them.
+void BM_BareRk4WithAtmosphereAndOutputs(benchmark::State& state) {
+  const SadData sad = load_sad_file(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft" / "navion.sad");
+  const SixDofModel m = SixDofModel::from_sad(sad);
+  const Us76Atmosphere atm(Us76Atmosphere::kStdSeaLevelTemperature_K, 101325.0);
+  SixDofInputs in;
+  in.elevator_rad = -0.01;
+  const double dt = 0.01;
+  RigidBodyState x = sad_trim_state(sad);
+  const RigidBodyState x0 = x;
+  RigidBodyState k1, k2, k3, k4, xs;
+  SixDofAux aux;
+  auto f = [&](const RigidBodyState& s, RigidBodyState& k, SixDofAux* a) {
+    in.density_slugft3 = atmosphere_at_ft(atm, -s[rb::kDown]).density_slugft3;
+    sixdof_derivatives(m, s.data(), in, k.data(), a);
+  };
+  std::array<double, 9> out{};
+  long n = 0, total = 0;
+  for (auto _ : state) {
+    f(x, k1, &aux);
+    xs = x + 0.5 * dt * k1;
+    f(xs, k2, nullptr);
+    xs = x + 0.5 * dt * k2;
+    f(xs, k3, nullptr);
+    xs = x + dt * k3;
+    f(xs, k4, nullptr);
+    x += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    normalize_attitude(x.data());
+    const Quaternion4 q = x.segment<4>(rb::kQ0);
+    const EulerAngles e = euler_from_quaternion(q);
+    const Eigen::Vector3d vel = x.segment<3>(rb::kU);
+    const Eigen::Vector3d vned = body_from_ned(q).transpose() * vel;
+    out = {e.phi_rad, e.theta_rad, e.psi_rad, angle_of_attack_rad(x[rb::kU], x[rb::kW]),
+           sideslip_rad(x[rb::kU], x[rb::kV], x[rb::kW]), vel.norm(), vned[0], vned[1], vned[2]};
+    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(aux);
+    if (++n == 100000) {
+      x = x0;
+      n = 0;
+    }
+    ++total;
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BareRk4WithAtmosphereAndOutputs);
 
 }  // namespace
 

@@ -49,12 +49,15 @@ class BlockContext {
   const double* x() const { return x_; }    // this block's continuous states
   const double* xd() const { return xd_; }  // this block's discrete states (current)
 
-  const double* in(InputPort p) const { return signals_ + in_offset_[p.index]; }
-  double* out(OutputPort p) const { return signals_ + out_offset_[p.index]; }
-  double param(Param p) const { return params_[param_offset_[p.index]]; }
-  const double* params(Param p) const { return params_ + param_offset_[p.index]; }
+  // Each read is two dependent loads (the block's row of its context's
+  // pointer table, then the number): as cheap as the raw pointers blocks held
+  // before the split, and the hooks are called in long dependent chains.
+  const double* in(InputPort p) const { return in_[p.index]; }
+  double* out(OutputPort p) const { return out_[p.index]; }
+  double param(Param p) const { return *param_[p.index]; }
+  const double* params(Param p) const { return param_[p.index]; }
   // Only on_params_changed writes parameters (to clamp them to what is flown).
-  double* param_data(Param p) const { return params_ + param_offset_[p.index]; }
+  double* param_data(Param p) const { return param_[p.index]; }
   double* cache(CacheSlot s) const { return cache_ + s.offset; }
   RandomStream& random(RandomStreamSlot s) const { return random_[s.index]; }
   template <typename T>
@@ -74,14 +77,13 @@ class BlockContext {
   bool major_ = true;
   const double* x_ = nullptr;
   const double* xd_ = nullptr;
-  double* signals_ = nullptr;
-  double* params_ = nullptr;
   double* cache_ = nullptr;
   RandomStream* random_ = nullptr;
   void* const* hosts_ = nullptr;
-  const int* in_offset_ = nullptr;
-  const int* out_offset_ = nullptr;
-  const int* param_offset_ = nullptr;
+  // This block's rows of the context's pointer tables (Context::in_ptrs ...).
+  const double* const* in_ = nullptr;
+  double* const* out_ = nullptr;
+  double* const* param_ = nullptr;
   const char* minor_wanted_ = nullptr;
 };
 

@@ -45,8 +45,12 @@ class Context {
   std::vector<void*> hosts;            // host bindings (not part of a run's state)
 
   // One view per block, pointing into the arrays above (Diagram::make_context):
-  // an evaluation only sets time, stage and state before each hook.
+  // an evaluation only sets time, stage and state before each hook. The
+  // pointer tables hold, per declared port and parameter of every block,
+  // where its numbers are in `signals` and `params` (the views' rows).
   std::vector<BlockContext> views;
+  std::vector<const double*> in_ptrs;
+  std::vector<double*> out_ptrs, param_ptrs;
 
   // Solver: f(t_n, x_n), the multistep history, and scratch for the stages.
   std::vector<double> f, f_prev;

@@ -33,6 +33,13 @@ std::unique_ptr<Context> Diagram::make_context(std::uint64_t seed) const {
   c->guard.f.assign(nx, 0.0);
   c->guard.f_prev.assign(nx, 0.0);
   c->guard.random = c->random;
+  const auto table = [](const std::vector<int>& offsets, double* base, auto& ptrs) {
+    ptrs.clear();
+    for (int o : offsets) ptrs.push_back(base + o);
+  };
+  table(in_offsets_, c->signals.data(), c->in_ptrs);
+  table(out_offsets_, c->signals.data(), c->out_ptrs);
+  table(param_offsets_, c->params.data(), c->param_ptrs);
   c->views.reserve(slots_.size());
   for (const Slot& s : slots_) c->views.push_back(make_view(*c, s));
   refresh_derived(*c);
@@ -43,14 +50,12 @@ BlockContext Diagram::make_view(Context& c, const Slot& s) const {
   BlockContext v;
   v.x_ = c.x.data() + s.x_offset;
   v.xd_ = c.xd.data() + s.xd_offset;
-  v.signals_ = c.signals.data();
-  v.params_ = c.params.data();
   v.cache_ = c.cache.data() + s.cache_offset;
   v.random_ = c.random.data() + s.random_offset;
   v.hosts_ = c.hosts.data() + s.host_offset;
-  v.in_offset_ = in_offsets_.data() + s.in_table;
-  v.out_offset_ = out_offsets_.data() + s.out_table;
-  v.param_offset_ = param_offsets_.data() + s.param_table;
+  v.in_ = c.in_ptrs.data() + s.in_table;
+  v.out_ = c.out_ptrs.data() + s.out_table;
+  v.param_ = c.param_ptrs.data() + s.param_table;
   v.minor_wanted_ = minor_wanted_.data() + s.out_table;
   return v;
 }

@@ -1,5 +1,9 @@
 #include "sources/shape_source.h"
 
+#include <algorithm>
+#include <cstring>
+#include <type_traits>
+
 #include "sources/shape_config.h"
 
 namespace pheagle {
@@ -112,19 +116,43 @@ ShapeSource::ShapeSource(std::string type, std::string name, std::vector<Labelle
   }
   PHEAGLE_ASSERT(perturbation.index >= 0);  // every shape has an offset or is a constant
   set_perturbation_param(perturbation);
+  filled_ = declare_cache(static_cast<int>((shapes_.size() * sizeof(Shape) + sizeof(double) - 1) / sizeof(double)));
+  constant_only_ = std::all_of(shapes_.begin(), shapes_.end(),
+                               [](const Shape& s) { return std::holds_alternative<ConstantShape>(s); });
+  constant_y_ = declare_cache(1);
 }
 
-void ShapeSource::calc_state_outputs(const BlockContext& c) const {
-  // Each shape is copied (a few doubles, on the stack) and its numbers taken
-  // from this context, so a live-tuned amplitude applies to this run only.
+// The filled shapes travel as bytes in the context's cache (copied with the
+// run by snapshots and scratch contexts), so they must be plain bytes.
+static_assert(std::is_trivially_copyable_v<Shape>);
+
+void ShapeSource::on_params_changed(const BlockContext& c) const {
+  // A live-tuned amplitude applies to this run only: the shapes are filled
+  // from this context's parameters and kept in this context.
   const Param* p = params_.data();
-  double y = 0;
+  auto* bytes = reinterpret_cast<unsigned char*>(c.cache(filled_));
   for (const Shape& at_load : shapes_) {
     Shape s = at_load;
     for_each_number(s, [&](const Number&, double& v) { v = c.param(*p++); });
-    y += evaluate(s, c.t_s());
+    std::memcpy(bytes, &s, sizeof(Shape));
+    bytes += sizeof(Shape);
   }
-  c.out(y_)[0] = y;
+  if (constant_only_) *c.cache(constant_y_) = value_from_cache(c, 0.0);
+}
+
+double ShapeSource::value_from_cache(const BlockContext& c, double t_s) const {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(c.cache(filled_));
+  double y = 0;
+  for (size_t i = 0; i < shapes_.size(); ++i) {
+    Shape s;
+    std::memcpy(&s, bytes + i * sizeof(Shape), sizeof(Shape));
+    y += evaluate(s, t_s);
+  }
+  return y;
+}
+
+void ShapeSource::calc_state_outputs(const BlockContext& c) const {
+  c.out(y_)[0] = constant_only_ ? *c.cache(constant_y_) : value_from_cache(c, c.t_s());
 }
 
 std::string read_output_unit(const Config& params) { return params.string("unit", ""); }

@@ -22,8 +22,9 @@
 //   times and frequencies (at_s, start_s, end_s, width_s, duration_s,
 //   w_radps, phase_rad, w0_radps, w1_radps, fade_in_s, fade_out_s): fixed
 //   at load. A pulse given width_s, or a sine given cycles, declares its end_s.
-// The values live in each run's context: at every evaluation the block
-// copies its shapes and fills their numbers from the context's parameters.
+// The values live in each run's context: when they change
+// (on_params_changed) the block fills a copy of its shapes with them and
+// keeps it in the context's cache, so an evaluation only reads it back.
 // The perturbation parameter (what adds exactly to y, for linearization and
 // trim) is the first shape's `offset`, or its `value` for a constant.
 //
@@ -57,11 +58,18 @@ class ShapeSource final : public Block {
   double value_at(double t_s) const { return evaluate_sum(shapes_, t_s); }
 
   void calc_state_outputs(const BlockContext& c) const override;
+  void on_params_changed(const BlockContext& c) const override;
 
  private:
+  double value_from_cache(const BlockContext& c, double t_s) const;
   std::vector<Shape> shapes_;  // at load; copied and filled from the context when evaluated
   // One per number of every shape, in the order for_each_number visits them.
   std::vector<Param> params_;
+  CacheSlot filled_;  // the shapes with this run's numbers, as bytes
+  // Constants only (the trim sources of every scenario): y is fixed between
+  // parameter changes, kept in a cache slot and only copied out.
+  bool constant_only_ = false;
+  CacheSlot constant_y_;
   OutputPort y_;
 };
 

@@ -144,6 +144,7 @@ class FlyWindow {
 
  private:
   struct Impl;
+  struct Display;  // the display thread's frame loop (fly_window_display.cpp)
   void thread_main(std::shared_ptr<std::promise<void>> ready);
 
   FlyWindowOptions opt_;
