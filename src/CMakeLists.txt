@@ -5,6 +5,7 @@
 #
 #   sim       the framework: blocks, contexts, diagrams, solvers, executive
 #   fdm, control, sources, io    block families and their models (-> sim)
+#   feel      stick force feel, cueing, the simulated stick (-> sim)
 #   analysis  modes, fits, plots (-> sim, fdm)
 #   app       scenarios, flights, the block registry (-> all of the above)
 #   net       wire formats, geodesy, UDP (-> sim)
@@ -42,6 +43,10 @@ target_link_libraries(pheagle_sources PUBLIC pheagle_sim)
 # Inceptors read SDL's joystick and event APIs, which need no window.
 pheagle_layer(pheagle_io io)
 target_link_libraries(pheagle_io PUBLIC pheagle_sim PkgConfig::PHEAGLE_SDL2_CORE)
+# Stick force feel, cueing and the simulated stick (src/feel, docs/feel.md):
+# force commands only; the safety stage is the one writer of force outputs.
+pheagle_layer(pheagle_feel feel)
+target_link_libraries(pheagle_feel PUBLIC pheagle_sim)
 pheagle_layer(pheagle_analysis analysis)
 target_link_libraries(pheagle_analysis PUBLIC pheagle_sim pheagle_fdm)
 include(${PROJECT_SOURCE_DIR}/cmake/analysis_deps.cmake OPTIONAL)
@@ -50,7 +55,7 @@ if(TARGET pheagle_analysis_deps)
 endif()
 pheagle_layer(pheagle_app app)
 target_link_libraries(pheagle_app PUBLIC pheagle_sim pheagle_fdm pheagle_control pheagle_sources
-  pheagle_io pheagle_analysis)
+  pheagle_io pheagle_feel pheagle_analysis)
 
 # Wire formats (FGNetFDM, DIS, the visual channel, the instructor's JSON
 # lines), geodesy and UDP transport: only the framework's vehicle snapshot
