@@ -75,7 +75,8 @@ FeelAxisParams read_feel_axis_params(const Config& p) {
     f.feedback_reference = axis->feedback_reference;
   } else if (p.has("feedback_lbf")) {
     if (!p.has("feedback_unit"))
-      p.fail_missing("feedback_unit", "the unit of the signal wired to feedback (e.g. \"g\")");
+      p.fail("feedback_lbf", "a feedback_unit beside it, the unit of the signal wired to feedback (e.g. \"g\")",
+             "no feedback_unit");
     f.feedback_unit = p.string("feedback_unit");
     if (!convert_units(1.0, f.feedback_unit, f.feedback_unit))
       p.fail("feedback_unit", "a unit (" + known_units() + ")", p.describe("feedback_unit"));
