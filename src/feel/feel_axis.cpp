@@ -106,7 +106,8 @@ BlockType feel_axis_block_type() {
       "force_lbf = clamp(F, -max_force_lbf, max_force_lbf); force_cmd = force_lbf / max_force_lbf.\n"
       "axis = \"pitch\" | \"roll\" | \"yaw\" sets max_force_lbf 50 / 25 / 100 and travel_in 4 / 3 / 3;\n"
       "thesis_feedback = true sets the thesis's MIL-STD-1797 feedback of the axis (pitch Nz\n"
-      "8 lbf per g about 1 g; roll p 1 lbf per deg/s; yaw beta 1 lbf per deg); otherwise\n"
+      "8 lbf per g about 1 g; roll p 1 lbf per deg/s; yaw beta 1 lbf per deg, signed so that\n"
+      "right pedal, which makes negative beta, is pushed back: feedback_lbf_per_unit = -57.3); otherwise\n"
       "feedback_unit (the wired signal's unit), feedback_lbf and feedback_per (\"8 lbf\" per \"1 g\")\n"
       "set it. Spring and damping may also be given per inch: spring_lbf_per_in, damping_lbf_s_per_in.\n"
       "Sources: the thesis pp. 13, 46, 53, 65 (Table 1); docs/feel.md.",

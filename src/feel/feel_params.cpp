@@ -11,10 +11,14 @@ namespace {
 // Travels are typical of a fighter's centre stick and pedals (the F-15 stick
 // of the thesis's cab has about 4 in of aft travel); they only turn the
 // per-travel gradients into the per-inch ones the specifications use.
+// Signs: every feedback opposes the deflection that makes the signal. Aft
+// stick raises Nz and right stick raises p, so those forces are -G (s - ref);
+// right pedal yaws the nose right, which is negative sideslip (the wind
+// from the left), so the pedal force is +1 lbf/deg times beta.
 constexpr ThesisAxisFeel kThesisFeel[] = {
     {"pitch", "g", 8.0, 1.0, 50.0, 4.0},
     {"roll", "rad/s", 1.0 * kDegPerRad, 0.0, 25.0, 3.0},
-    {"yaw", "rad", 1.0 * kDegPerRad, 0.0, 100.0, 3.0},
+    {"yaw", "rad", -1.0 * kDegPerRad, 0.0, 100.0, 3.0},
 };
 
 // A gradient given per full travel (KEY_per_travel) or per inch (KEY_per_in).

@@ -99,10 +99,12 @@ TEST(FeelAxis, ThesisFeedbackRollIs1LbfPerDegPerSecond) {
   EXPECT_NEAR(f.force(), -10.0, 1e-12);
 }
 
+// Right pedal (+) yaws the nose right: beta -4 deg. The pedal is pushed
+// back (-) with 1 lbf per deg.
 TEST(FeelAxis, ThesisFeedbackYawIs1LbfPerDegOfSideslip) {
   FeelRig f("axis = \"yaw\"\nthesis_feedback = true\n", true);
   f.fb = -4.0 * kRadPerDeg;
-  EXPECT_NEAR(f.force(), 4.0, 1e-12);
+  EXPECT_NEAR(f.force(), -4.0, 1e-12);
 }
 
 TEST(FeelAxis, FeedbackOfAnySignalWithItsGradientInUnits) {
