@@ -17,5 +17,6 @@ void add_analysis_commands(CLI::App& app, std::function<int()>& action);  // tri
 void add_plot_command(CLI::App& app, std::function<int()>& action);       // pheagle plot
 void add_cab_commands(CLI::App& app, std::function<int()>& action);       // pheagle cab, io-node
 void add_batch_command(CLI::App& app, std::function<int()>& action);      // pheagle batch, batch merge
+void add_feel_command(CLI::App& app, std::function<int()>& action);       // pheagle feel
 
 }  // namespace pheagle::cli
