@@ -8,30 +8,21 @@
 #include <memory>
 #include <string>
 
-#include "app/all_blocks.h"
-#include "sim/block_registry.h"
-#include "sim/config.h"
+#include "bench_block.h"
 #include "sim/diagram.h"
 #include "sim/simulation.h"
 
 namespace pheagle {
 namespace {
 
-std::unique_ptr<Block> make(const std::string& type, const std::string& name, const std::string& toml) {
-  Config c = Config::parse(toml, "bench");
-  LoadContext load;
-  load.dt_s = 0.01;
-  auto b = all_blocks().find(type)->make(name, c, load);
-  c.check_all_used();
-  return b;
-}
+using bench::make_block;
 
 std::unique_ptr<Simulation> build_fifty(SolverKind kind) {
   DiagramBuilder b;
-  b.add(make("constant", "ref", "value = 1.0\n"));
-  b.add(make("constant", "bias", "value = 0.01\n"));
-  b.add(make("sum", "err", "signs = \"+-\"\n"));
-  b.add(make("pid", "pid", "kp = 2.0\nki = 1.0\nkd = 0.05\ntau_d_s = 0.02\ny_min = -50.0\ny_max = 50.0\n"));
+  b.add(make_block("constant", "ref", "value = 1.0\n"));
+  b.add(make_block("constant", "bias", "value = 0.01\n"));
+  b.add(make_block("sum", "err", "signs = \"+-\"\n"));
+  b.add(make_block("pid", "pid", "kp = 2.0\nki = 1.0\nkd = 0.05\ntau_d_s = 0.02\ny_min = -50.0\ny_max = 50.0\n"));
   b.connect("err", "u1", "ref.y");
   b.connect("err", "u2", "plant.y");
   b.connect("pid", "u", "err.y");
@@ -39,17 +30,17 @@ std::unique_ptr<Simulation> build_fifty(SolverKind kind) {
   const int kChain = 21;
   for (int i = 0; i < kChain; ++i) {
     const std::string g = "g" + std::to_string(i), s = "s" + std::to_string(i);
-    b.add(make("gain", g, "k = 1.0\n"));
-    b.add(make("sum", s, "signs = \"+-\"\n"));
+    b.add(make_block("gain", g, "k = 1.0\n"));
+    b.add(make_block("sum", s, "signs = \"+-\"\n"));
     b.connect(g, "u", prev);
     b.connect(s, "u1", g + ".y");
     b.connect(s, "u2", "bias.y");
     prev = s + ".y";
   }
-  b.add(make("sum", "tail", "signs = \"++\"\n"));
-  b.add(make("low_pass", "act", "tau_s = 0.05\n"));
-  b.add(make("low_pass", "plant", "tau_s = 1.0\n"));
-  b.add(make("low_pass", "sensor", "tau_s = 0.02\n"));
+  b.add(make_block("sum", "tail", "signs = \"++\"\n"));
+  b.add(make_block("low_pass", "act", "tau_s = 0.05\n"));
+  b.add(make_block("low_pass", "plant", "tau_s = 1.0\n"));
+  b.add(make_block("low_pass", "sensor", "tau_s = 0.02\n"));
   b.connect("tail", "u1", prev);
   b.connect("tail", "u2", "sensor.y");
   b.connect("act", "u", "tail.y");

@@ -12,43 +12,34 @@
 #include <memory>
 #include <string>
 
-#include "app/all_blocks.h"
+#include "bench_block.h"
 #include "app/scenario.h"
-#include "sim/block_registry.h"
-#include "sim/config.h"
 #include "sim/diagram.h"
 #include "sim/simulation.h"
 
 namespace pheagle {
 namespace {
 
-std::unique_ptr<Block> make(const std::string& type, const std::string& name, const std::string& toml) {
-  Config c = Config::parse(toml, "bench");
-  LoadContext load;
-  load.dt_s = 0.01;
-  auto b = all_blocks().find(type)->make(name, c, load);
-  c.check_all_used();
-  return b;
-}
+using bench::make_block;
 
 std::unique_ptr<Simulation> build_feel_alone() {
   DiagramBuilder b;
   for (const char* s : {"x", "rate", "nz", "p", "beta", "qbar", "alpha", "beep"})
-    b.add(make("constant", s, "value = 0.1\n"));
+    b.add(make_block("constant", s, "value = 0.1\n"));
   const std::string common =
       "thesis_feedback = true\nbreakout_lbf = 1.0\nspring_lbf_per_in = 2.0\n"
       "damping_lbf_s_per_in = 0.3\ninertia_lbf_s2_per_in = 0.01\nqbar_ref_psf = 0.1\n";
   const std::pair<const char*, const char*> axes[] = {{"pitch", "nz"}, {"roll", "p"}, {"yaw", "beta"}};
   for (auto [axis, fb] : axes) {
     const std::string name = std::string("feel_") + axis;
-    b.add(make("feel_axis", name, std::string("axis = \"") + axis + "\"\n" + common));
+    b.add(make_block("feel_axis", name, std::string("axis = \"") + axis + "\"\n" + common));
     b.connect(name, "position", "x.y");
     b.connect(name, "rate_1ps", "rate.y");
     b.connect(name, "feedback", std::string(fb) + ".y");
     b.connect(name, "qbar_psf", "qbar.y");
     b.connect(name, "trim_beep", "beep.y");
   }
-  b.add(make("stick_shaker", "shaker", "alpha_stall_rad = 0.1\n"));  // shaking: the dearer path
+  b.add(make_block("stick_shaker", "shaker", "alpha_stall_rad = 0.1\n"));  // shaking: the dearer path
   b.connect("shaker", "alpha_rad", "alpha.y");
   b.connect("feel_pitch", "cue_lbf", "shaker.cue_lbf");
   auto sim = std::make_unique<Simulation>(b.build(0.01), SolverKind::rk4);
