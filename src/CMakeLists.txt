@@ -6,8 +6,8 @@
 #   sim       the framework: blocks, contexts, diagrams, solvers, executive
 #   fdm, control, sources, io    block families and their models (-> sim)
 #   analysis  modes, fits, plots (-> sim, fdm)
+#   net       wire formats, geodesy, UDP, the publishing blocks (-> sim)
 #   app       scenarios, flights, the block registry (-> all of the above)
-#   net       wire formats, geodesy, UDP (-> sim)
 #   cab       the cab's cards, channels, cab file, I/O node (-> sim, sources)
 #   render    GL contexts, scene, views (-> sim)
 #   hud       symbology (-> render)
@@ -48,16 +48,16 @@ include(${PROJECT_SOURCE_DIR}/cmake/analysis_deps.cmake OPTIONAL)
 if(TARGET pheagle_analysis_deps)
   target_link_libraries(pheagle_analysis PUBLIC pheagle_analysis_deps)
 endif()
-pheagle_layer(pheagle_app app)
-target_link_libraries(pheagle_app PUBLIC pheagle_sim pheagle_fdm pheagle_control pheagle_sources
-  pheagle_io pheagle_analysis)
-
 # Wire formats (FGNetFDM, DIS, the visual channel, the instructor's JSON
 # lines), geodesy and UDP transport: only the framework's vehicle snapshot
 # of ours, so it builds and tests in seconds.
 pheagle_layer(pheagle_net net)
 target_link_libraries(pheagle_net PUBLIC pheagle_sim Eigen3::Eigen fmt::fmt Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
+
+pheagle_layer(pheagle_app app)
+target_link_libraries(pheagle_app PUBLIC pheagle_sim pheagle_fdm pheagle_control pheagle_sources
+  pheagle_io pheagle_analysis pheagle_net)
 
 # The cab's cards (register drivers, sim/port/comedi backends), the cab
 # file, the channel math and the I/O node transport (asio UDP).

@@ -19,6 +19,7 @@ void assemble_flight(AssembledFlight& f, const std::string& file, const std::vec
 
   f.sim = std::make_unique<Simulation>(sc.diagram, sc.solver);
   f.sim->initialize();
+  f.network = std::make_unique<net::NetworkChannels>(*f.sim);
   f.session = std::make_unique<FlightSession>(*f.sim, sc.vehicle, o.commands);
   if (o.record && sc.record.enabled && !sc.record.columns.empty()) {
     f.recorder = std::make_unique<SwitchableRecorder>(f.out / sc.record.file, recorded_signals(f.sim->diagram(), sc.record),

@@ -11,6 +11,7 @@
 #include "app/flight_session.h"
 #include "app/scenario.h"
 #include "io/switchable_recorder.h"
+#include "net/network_channels.h"
 #include "sim/simulation.h"
 
 namespace pheagle {
@@ -27,6 +28,8 @@ struct AssembledFlight {
   Scenario scenario;
   std::filesystem::path out;
   std::unique_ptr<Simulation> sim;
+  // The sockets of the scenario's publishing blocks ([network.*]), bound to the run.
+  std::unique_ptr<net::NetworkChannels> network;
   std::unique_ptr<FlightSession> session;
   // Controlled by the session's record commands; null when the scenario
   // records nothing or recording is off. Not yet started.

@@ -1,4 +1,5 @@
 #include "app/scenario.h"
+#include "app/scenario_network.h"
 
 #include <algorithm>
 #include <array>
@@ -328,6 +329,11 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     if (dot == std::string::npos) wires.fail(key, "a key \"block.input\"", "'" + key + "'");
     builder.connect(key.substr(0, dot), key.substr(dot + 1), wires.string(key), wires.place(key));
   }
+
+  add_network_blocks(root.table("network"), !vehicle.empty() ? vehicle : has_aircraft ? "aircraft" : "", builder,
+                     [&](const std::string& name, const Config& t, const std::string& type) {
+                       add_block_from_table(builder, name, t, registry, load, type);
+                     });
 
   const Config display = root.table("display");
   s.display.views = display.string("views", "front");
