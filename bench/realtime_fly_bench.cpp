@@ -12,11 +12,16 @@
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <thread>
+#include <vector>
 
 #include "app/flight_session.h"
 #include "app/scenario.h"
+#include "net/network_channels.h"
 #include "sim/snapshot_source.h"
+#include "sim/wall_clock.h"
+#include "ui/remote_view_source.h"
 #include "sim/thread_priority.h"
 #include "ui/fly_window.h"
 
@@ -28,15 +33,42 @@ double seconds() {
   return s ? std::atof(s) : 10.0;
 }
 
-void run_flight(benchmark::State& state, bool window, bool busy_core) {
+// With `network`: [network.visual] to a multicast group three views listen
+// on (drained on their own thread, as three `pheagle view` processes would),
+// [network.flightgear] and [network.dis] on, to loopback ports.
+std::vector<ScenarioOverride> network_overrides(bool network) {
+  if (!network) return {};
+  return {{"network.visual.send", "239.255.16.1:5716"},
+          {"network.flightgear.send", "127.0.0.1:5500"},
+          {"network.dis.send", "127.0.0.1:3000"},
+          {"network.dis.rate_hz", "100"}};
+}
+
+void run_flight(benchmark::State& state, bool window, bool busy_core, bool network = false) {
   if (window && std::getenv("DISPLAY") == nullptr) {
     state.SkipWithError("no DISPLAY: run under xvfb-run");
     return;
   }
   for (auto _ : state) {
-    Scenario sc = load_scenario(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / "fly_navion.toml");
+    Scenario sc = load_scenario(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / "fly_navion.toml",
+                                network_overrides(network));
     Simulation sim(std::move(sc.diagram), sc.solver);
     sim.initialize();
+    std::unique_ptr<net::NetworkChannels> channels;
+    std::vector<std::unique_ptr<RemoteViewSource>> views;
+    std::atomic<bool> viewing{network};
+    std::thread viewer;
+    if (network) {
+      channels = std::make_unique<net::NetworkChannels>(sim);
+      for (int i = 0; i < 3; ++i)
+        views.push_back(std::make_unique<RemoteViewSource>("239.255.16.1:5716", RemoteFormat::phev, net::FlatEarthOrigin{}));
+      viewer = std::thread([&] {
+        while (viewing.load()) {
+          for (auto& v : views) v->poll(monotonic_s());
+          std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+      });
+    }
     FlightSession session(sim, sc.vehicle);
     std::unique_ptr<FlyWindow> win;
     SnapshotSource source(sim.diagram(), "aircraft");
@@ -72,6 +104,14 @@ void run_flight(benchmark::State& state, bool window, bool busy_core) {
     const FlightStats r = session.run(ro, stop);
     spin = false;
     if (busy.joinable()) busy.join();
+    viewing = false;
+    if (viewer.joinable()) viewer.join();
+    if (network) {
+      double accepted = 0;
+      for (auto& v : views) accepted += static_cast<double>(v->counts().accepted);
+      state.counters["view_accepted_per_view"] = accepted / 3;
+      state.counters["visual_sent"] = static_cast<double>(channels->channels()[0]->counts().published);
+    }
     FrameLatency fl;
     double fps = 0, frames_late = 0;
     if (win) {
@@ -105,6 +145,10 @@ void run_flight(benchmark::State& state, bool window, bool busy_core) {
 void BM_RealtimeNoWindow(benchmark::State& s) { run_flight(s, false, false); }
 void BM_RealtimeWindow(benchmark::State& s) { run_flight(s, true, false); }
 void BM_RealtimeWindowBusyCore(benchmark::State& s) { run_flight(s, true, true); }
+void BM_RealtimeNoWindowNetworkOn(benchmark::State& s) { run_flight(s, false, false, true); }
+void BM_RealtimeWindowNetworkOn(benchmark::State& s) { run_flight(s, true, false, true); }
+BENCHMARK(BM_RealtimeNoWindowNetworkOn)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_RealtimeWindowNetworkOn)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_RealtimeNoWindow)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_RealtimeWindow)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_RealtimeWindowBusyCore)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();

@@ -330,10 +330,18 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     builder.connect(key.substr(0, dot), key.substr(dot + 1), wires.string(key), wires.place(key));
   }
 
-  add_network_blocks(root.table("network"), !vehicle.empty() ? vehicle : has_aircraft ? "aircraft" : "", builder,
-                     [&](const std::string& name, const Config& t, const std::string& type) {
-                       add_block_from_table(builder, name, t, registry, load, type);
-                     });
+  const std::string published = !vehicle.empty() ? vehicle : has_aircraft ? "aircraft" : "";
+  add_network_blocks(
+      root.table("network"), published, builder,
+      [&](const std::string& name, const Config& t, const std::string& type) {
+        add_block_from_table(builder, name, t, registry, load, type);
+      },
+      [&](const std::string& input) -> std::string {  // [wires] first, then the controls' default wiring
+        if (wires.has(published + "." + input)) return wires.string(published + "." + input);
+        for (const auto& c : kControls)
+          if (published == "aircraft" && has_aircraft && input == c.input) return std::string(c.name) + ".y";
+        return "";
+      });
 
   const Config display = root.table("display");
   s.display.views = display.string("views", "front");

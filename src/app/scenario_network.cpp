@@ -12,7 +12,8 @@ struct NetworkTable {
 };
 constexpr NetworkTable kTables[] = {{"visual", "visual_out"}, {"flightgear", "flightgear_out"}, {"dis", "dis"}};
 
-void wire_vehicle(DiagramBuilder& builder, const std::string& block, const std::string& vehicle) {
+void wire_vehicle(DiagramBuilder& builder, const std::string& block, const std::string& vehicle,
+                  const VehicleInputSource& input_source) {
   const Block* v = builder.find_block(vehicle);
   for (const std::string& port : net::NetworkOutBlock::vehicle_input_names()) {
     if (builder.is_connected(block, port)) continue;  // [network.X.inputs] chose a source
@@ -20,7 +21,7 @@ void wire_vehicle(DiagramBuilder& builder, const std::string& block, const std::
       builder.connect(block, port, vehicle + "." + port);
     } else if (v && v->input_index(port) >= 0) {
       // A control as the vehicle sees it: what its input is wired to.
-      if (const std::string s = builder.wired_signal(vehicle, port); !s.empty()) builder.connect(block, port, s);
+      if (const std::string s = input_source(port); !s.empty()) builder.connect(block, port, s);
     }
   }
   if (const Block* air = builder.find_block("atmosphere"); air && air->output_index("sound_speed_fps") >= 0 &&
@@ -31,7 +32,7 @@ void wire_vehicle(DiagramBuilder& builder, const std::string& block, const std::
 }  // namespace
 
 void add_network_blocks(const Config& network, const std::string& vehicle, DiagramBuilder& builder,
-                        const AddBlockFromTable& add) {
+                        const AddBlockFromTable& add, const VehicleInputSource& input_source) {
   for (const std::string& key : network.keys()) {
     const NetworkTable* t = nullptr;
     for (const auto& k : kTables)
@@ -42,7 +43,7 @@ void add_network_blocks(const Config& network, const std::string& vehicle, Diagr
     add(name, network.table(key), t->type);
     if (vehicle.empty())
       network.fail(key, "a vehicle to publish ([aircraft], or [sim] vehicle = \"BLOCK\")", "none in this scenario");
-    wire_vehicle(builder, name, vehicle);
+    wire_vehicle(builder, name, vehicle, input_source);
   }
 }
 

@@ -13,10 +13,13 @@
 
 namespace pheagle {
 
-// add(name, table, type) adds a block from its table (the loader's own function).
+// add(name, table, type) adds a block from its table (the loader's own
+// function); input_source(input) is the signal the vehicle's input is wired
+// to ("" = none), for the controls as the vehicle sees them.
 using AddBlockFromTable = std::function<void(const std::string& name, const Config& table, const std::string& type)>;
+using VehicleInputSource = std::function<std::string(const std::string& input)>;
 
 void add_network_blocks(const Config& network, const std::string& vehicle, DiagramBuilder& builder,
-                        const AddBlockFromTable& add);
+                        const AddBlockFromTable& add, const VehicleInputSource& input_source);
 
 }  // namespace pheagle

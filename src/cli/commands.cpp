@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   add_plot_command(app, action);
   add_cab_commands(app, action);
   add_batch_command(app, action);
+  add_view_command(app, action);
+  add_replay_command(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <spdlog/spdlog.h>
 
+#include "net/network_channels.h"
 #include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "io/csv_recorder.h"
@@ -81,6 +82,7 @@ int run_scenario(const RunArgs& a) {
 
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
+  const net::NetworkChannels network(sim);  // the scenario's [network.*] blocks send from the first step
 
   std::vector<StepObserver*> observers;
   std::unique_ptr<CsvRecorder> recorder;

@@ -17,5 +17,7 @@ void add_analysis_commands(CLI::App& app, std::function<int()>& action);  // tri
 void add_plot_command(CLI::App& app, std::function<int()>& action);       // pheagle plot
 void add_cab_commands(CLI::App& app, std::function<int()>& action);       // pheagle cab, io-node
 void add_batch_command(CLI::App& app, std::function<int()>& action);      // pheagle batch, batch merge
+void add_view_command(CLI::App& app, std::function<int()>& action);       // pheagle view
+void add_replay_command(CLI::App& app, std::function<int()>& action);     // pheagle replay
 
 }  // namespace pheagle::cli

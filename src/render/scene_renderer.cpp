@@ -70,7 +70,7 @@ std::size_t SceneRenderer::triangle_count() const {
 }
 
 void SceneRenderer::draw(const PinholeCamera& cam, int frame_h_px, const VehicleSnapshot& s, bool draw_aircraft,
-                         unsigned passes) {
+                         unsigned passes, std::span<const VehicleSnapshot> others) {
   const Viewport& vp = cam.viewport();
   const int gl_y = frame_h_px - vp.y_px - vp.h_px;
   gl_.Viewport(vp.x_px, gl_y, vp.w_px, vp.h_px);
@@ -173,11 +173,15 @@ void SceneRenderer::draw(const PinholeCamera& cam, int frame_h_px, const Vehicle
   gl_.UniformMatrix3fv(object_prog_.uniform("u_model_rot"), 1, GL_FALSE, identity.data());
   gl_.Uniform3f(object_prog_.uniform("u_model_pos"), 0, 0, 0);
   if (passes & kPassObjects) objects_.draw();
-  if (draw_aircraft && (passes & kPassAircraft) && aircraft_.vertex_count() > 0) {
-    const Eigen::Matrix3f ned_from_body = body_from_ned(s.phi_rad, s.theta_rad, s.psi_rad).transpose().cast<float>();
+  auto draw_model_at = [&](const VehicleSnapshot& v) {
+    const Eigen::Matrix3f ned_from_body = body_from_ned(v.phi_rad, v.theta_rad, v.psi_rad).transpose().cast<float>();
     gl_.UniformMatrix3fv(object_prog_.uniform("u_model_rot"), 1, GL_FALSE, ned_from_body.data());
-    gl_.Uniform3f(object_prog_.uniform("u_model_pos"), float(s.north_ft), float(s.east_ft), float(-s.alt_ft));
+    gl_.Uniform3f(object_prog_.uniform("u_model_pos"), float(v.north_ft), float(v.east_ft), float(-v.alt_ft));
     aircraft_.draw();
+  };
+  if ((passes & kPassAircraft) && aircraft_.vertex_count() > 0) {
+    if (draw_aircraft) draw_model_at(s);
+    for (const VehicleSnapshot& o : others) draw_model_at(o);
   }
   gl_.Disable(GL_DEPTH_TEST);
   gl_.DepthMask(GL_FALSE);

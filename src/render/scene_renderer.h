@@ -7,6 +7,8 @@
 // current, and use only there.
 #include <memory>
 
+#include <span>
+
 #include "render/aircraft_model.h"
 #include "render/camera.h"
 #include "render/gl_program.h"
@@ -25,9 +27,11 @@ class SceneRenderer {
   // Sets viewport and scissor from camera.viewport() (top-left origin, in a
   // frame frame_h_px high) and draws. The aircraft is drawn at the snapshot's
   // position and attitude when draw_aircraft. passes: RenderPass bits (the
-  // scene's: sky, ground, decals, objects, aircraft).
+  // scene's: sky, ground, decals, objects, aircraft). `others` are other
+  // aircraft (DIS entities, formation partners), drawn with the same model
+  // in every view.
   void draw(const PinholeCamera& camera, int frame_h_px, const VehicleSnapshot& s, bool draw_aircraft,
-            unsigned passes = kAllPasses);
+            unsigned passes = kAllPasses, std::span<const VehicleSnapshot> others = {});
 
   std::size_t triangle_count() const;
 

@@ -59,8 +59,6 @@ class DiagramBuilder {
   bool has_block(std::string_view name) const;
   Block* find_block(std::string_view name) const;
   bool is_connected(std::string_view block, std::string_view input) const;
-  // The signal `block.input` is wired to (the last wire wins), "" when none.
-  std::string wired_signal(std::string_view block, std::string_view input) const;
 
   // Validates names, sizes and units; orders by feedthrough; rejects
   // algebraic loops (naming the loop); lays out a context. dt_s is the base step.

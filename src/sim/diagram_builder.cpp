@@ -64,12 +64,6 @@ bool DiagramBuilder::is_connected(std::string_view block, std::string_view input
                      [&](const Wire& w) { return w.block == block && w.input == input; });
 }
 
-std::string DiagramBuilder::wired_signal(std::string_view block, std::string_view input) const {
-  for (auto w = wires_.rbegin(); w != wires_.rend(); ++w)
-    if (w->block == block && w->input == input) return w->signal;
-  return "";
-}
-
 // Every wire: (block, input) -> (source block, source port, first element),
 // with names, element ranges, sizes and units checked.
 DiagramBuilder::Sources DiagramBuilder::resolve_wires(const std::vector<std::vector<int>>&) const {

@@ -3,6 +3,7 @@
 // summing junction), and CSV replay.
 #include "sim/block_registry.h"
 #include "sources/csv_replay.h"
+#include "sources/recorded_flight.h"
 #include "sources/shape_source.h"
 
 namespace pheagle {
@@ -88,6 +89,7 @@ void register_source_blocks(BlockRegistry& registry) {
         return std::unique_ptr<Block>(
             make_csv_replay(name, params, load, read_output_unit(params)));
       }});
+  registry.add(recorded_flight_block_type());
 }
 
 }  // namespace pheagle

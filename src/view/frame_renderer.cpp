@@ -28,7 +28,7 @@ PinholeCamera FrameRenderer::camera(const VehicleSnapshot& s, std::size_t i) con
                        viewport_in_frame(v, ctx_.width_px(), ctx_.height_px()));
 }
 
-void FrameRenderer::render(const VehicleSnapshot& s, const FrameTiming& timing) {
+void FrameRenderer::render(const VehicleSnapshot& s, const FrameTiming& timing, std::span<const VehicleSnapshot> others) {
   const GlApi& gl = ctx_.gl();
   const int w = ctx_.width_px(), h = ctx_.height_px();
   gl.Disable(GL_SCISSOR_TEST);
@@ -42,7 +42,7 @@ void FrameRenderer::render(const VehicleSnapshot& s, const FrameTiming& timing) 
   for (std::size_t i = 0; i < settings_.views.size(); ++i) {
     const ViewConfig& v = settings_.views[i];
     const PinholeCamera cam = camera(s, i);
-    scene_.draw(cam, h, s, v.kind != ViewKind::kCockpit, settings_.passes);
+    scene_.draw(cam, h, s, v.kind != ViewKind::kCockpit, settings_.passes, others);
     if (v.hud && settings_.hud != HudLayoutKind::kNone && (settings_.passes & kPassHud) && !hud_done) {
       compute_hud(settings_.hud, s, cam, &hud_);
       overlay_.add_hud(hud_, OverlayColor{});

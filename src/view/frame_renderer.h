@@ -5,6 +5,7 @@
 // off-screen backends: it sees only GlContext.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "hud/hud_layout.h"
@@ -36,7 +37,8 @@ class FrameRenderer {
   // scenery and aircraft must outlive the renderer; aircraft may be null.
   FrameRenderer(GlContext& ctx, const Scenery& scenery, const AircraftModel* aircraft, RenderSettings settings);
 
-  void render(const VehicleSnapshot& s, const FrameTiming& timing = {});
+  // `others`: other aircraft to draw with the model (DIS entities), in every view.
+  void render(const VehicleSnapshot& s, const FrameTiming& timing = {}, std::span<const VehicleSnapshot> others = {});
   // glReadPixels of the whole frame, as RGB rows from the top (PNG order).
   void read_rgb_top_down(std::vector<std::uint8_t>* out);
 
