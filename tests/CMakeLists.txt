@@ -46,6 +46,12 @@ if(TARGET pheagle_render)
   if(TARGET render_tests)
     target_link_libraries(render_tests PRIVATE pheagle_render)
   endif()
+  # The networked views (pheagle view's source, DIS traffic): real sockets
+  # feeding OSMesa frames.
+  pheagle_area_tests(views)
+  if(TARGET views_tests)
+    target_link_libraries(views_tests PRIVATE pheagle_render)
+  endif()
 endif()
 
 # [net] The network library stands alone (no pheagle_core), so its tests link

@@ -107,7 +107,12 @@ UdpReceiver::UdpReceiver(std::string_view bind_address) : impl_(std::make_unique
   const udp::endpoint local(group ? asio::ip::address(asio::ip::address_v4::any()) : addr, hp.port);
   impl_->socket.open(local.protocol());
   if (group) impl_->socket.set_option(asio::socket_base::reuse_address(true));
+  // A view drains its socket once a frame; a frame that stalls 200 ms under
+  // load (llvmpipe on a busy machine) overflowed the default 208 KiB buffer
+  // at 1 kHz (172 of 60,000 lost). 4 MiB holds seconds of datagrams; the
+  // kernel clamps it to net.core.rmem_max, and a refusal is not an error.
   asio::error_code ec;
+  impl_->socket.set_option(asio::socket_base::receive_buffer_size(4 << 20), ec);
   impl_->socket.bind(local, ec);
   if (ec) throw std::invalid_argument(fmt::format("network address \"{}\": cannot listen there ({})", bind_address, ec.message()));
   if (group) impl_->socket.set_option(asio::ip::multicast::join_group(addr));

@@ -15,6 +15,8 @@
 
 #include <unistd.h>
 
+#include "sim/input_error.h"
+
 #include "net/dis_entity_state.h"
 #include "net/fg_net_fdm.h"
 #include "net/vehicle_conversions.h"
