@@ -6,6 +6,7 @@
 #include <string>
 
 #include "net/channel_address.h"
+#include "net/channel_send.h"
 #include "net/dis_publisher.h"
 #include "net/flightgear_out_block.h"
 #include "net/network_out_block.h"
@@ -38,9 +39,7 @@ class DisChannel final : public NetworkChannel {
   int publish(const VehicleSnapshot& s) override {
     const std::size_t n = publisher_.step(s, s.time_s, seconds_past_hour_utc(), buffer_);
     if (n == 0) return 0;
-    const bool sent = tx_.send(std::span<const std::byte>(buffer_.data(), n));
-    ++(sent ? counts_.published : counts_.dropped);
-    return sent ? 1 : 0;
+    return send_counted(tx_, std::span<const std::byte>(buffer_.data(), n), counts_);
   }
   const ChannelCounts& counts() const override { return counts_; }
   const char* describe() const override { return what_.c_str(); }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "net/channel_address.h"
+#include "net/channel_send.h"
 #include "net/network_out_block.h"
 #include "net/send_rate.h"
 #include "net/udp.h"
@@ -24,9 +25,7 @@ class FlightGearChannel final : public NetworkChannel {
   int publish(const VehicleSnapshot& s) override {
     if (!rate_.due(s.time_s)) return 0;
     const std::size_t n = encode_fg_net_fdm(fg_net_fdm_from_vehicle(origin_, s), version_, buffer_);
-    const bool sent = tx_.send(std::span<const std::byte>(buffer_.data(), n));
-    ++(sent ? counts_.published : counts_.dropped);
-    return sent ? 1 : 0;
+    return send_counted(tx_, std::span<const std::byte>(buffer_.data(), n), counts_);
   }
   const ChannelCounts& counts() const override { return counts_; }
   const char* describe() const override { return what_.c_str(); }

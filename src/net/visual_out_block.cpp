@@ -4,6 +4,7 @@
 #include <string>
 
 #include "net/channel_address.h"
+#include "net/channel_send.h"
 #include "net/network_out_block.h"
 #include "net/udp.h"
 #include "net/visual_datagram.h"
@@ -19,9 +20,7 @@ class VisualChannel final : public NetworkChannel {
   int publish(const VehicleSnapshot& s) override {
     VisualDatagram d{sequence_++, source_id_, s};
     const std::size_t n = encode_visual(d, buffer_);
-    const bool sent = tx_.send(std::span<const std::byte>(buffer_.data(), n));
-    ++(sent ? counts_.published : counts_.dropped);
-    return sent ? 1 : 0;
+    return send_counted(tx_, std::span<const std::byte>(buffer_.data(), n), counts_);
   }
   const ChannelCounts& counts() const override { return counts_; }
   const char* describe() const override { return what_.c_str(); }
