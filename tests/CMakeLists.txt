@@ -46,8 +46,8 @@ if(TARGET pheagle_render)
   if(TARGET render_tests)
     target_link_libraries(render_tests PRIVATE pheagle_render)
   endif()
-  # The networked views (pheagle view's source, DIS traffic): real sockets
-  # feeding OSMesa frames.
+  # The networked views and replay (pheagle view's source, DIS traffic, the
+  # replay clock): real sockets feeding OSMesa frames.
   pheagle_area_tests(views)
   if(TARGET views_tests)
     target_link_libraries(views_tests PRIVATE pheagle_render)
