@@ -10,6 +10,7 @@ void register_control_blocks(BlockRegistry& registry);       // control/control_
 void register_source_blocks(BlockRegistry& registry);        // sources/source_blocks.cpp
 void register_io_blocks(BlockRegistry& registry);            // io/io_blocks.cpp
 void register_feel_blocks(BlockRegistry& registry);          // feel/feel_blocks.cpp
+void register_net_blocks(BlockRegistry& registry);           // net/net_blocks.cpp
 
 const BlockRegistry& all_blocks() {
   static const BlockRegistry registry = [] {
@@ -20,6 +21,7 @@ const BlockRegistry& all_blocks() {
     register_source_blocks(r);
     register_io_blocks(r);
     register_feel_blocks(r);
+    register_net_blocks(r);
     return r;
   }();
   return registry;
