@@ -40,13 +40,21 @@ enum class OutputMeaning {
   inceptor_connected,   // 1 while the pilot's device delivers samples
 };
 
+// Where an evaluation is: one per context, shared by its blocks' views, so
+// the evaluation loop sets it once rather than once per block.
+struct EvaluationPoint {
+  double t_s = 0;
+  bool major = true;           // at a step boundary, not inside a solver stage
+  const double* x = nullptr;   // every continuous state being evaluated
+};
+
 class BlockContext {
  public:
   BlockContext() = default;
-  double t_s() const { return t_s_; }
+  double t_s() const { return at_->t_s; }
   // True at a step boundary, false inside a solver stage.
-  bool major() const { return major_; }
-  const double* x() const { return x_; }    // this block's continuous states
+  bool major() const { return at_->major; }
+  const double* x() const { return at_->x + x_offset_; }  // this block's continuous states
   const double* xd() const { return xd_; }  // this block's discrete states (current)
 
   // Each read is two dependent loads (the block's row of its context's
@@ -69,13 +77,12 @@ class BlockContext {
   // derivatives reads it. A block may skip expensive outputs that are not
   // wanted (Euler angles, air data kept for recording), provided it does not
   // cache them for its own derivatives.
-  bool wanted(OutputPort p) const { return major_ || minor_wanted_[p.index] != 0; }
+  bool wanted(OutputPort p) const { return at_->major || minor_wanted_[p.index] != 0; }
 
  private:
   friend class Diagram;
-  double t_s_ = 0;
-  bool major_ = true;
-  const double* x_ = nullptr;
+  const EvaluationPoint* at_ = nullptr;
+  int x_offset_ = 0;
   const double* xd_ = nullptr;
   double* cache_ = nullptr;
   RandomStream* random_ = nullptr;

@@ -14,6 +14,7 @@
 // Host bindings (the pilot's stick channel) are pointers the program running
 // the flight gives one context; copying a run keeps the destination's own.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sim/block_context.h"
@@ -49,6 +50,8 @@ class Context {
   // pointer tables hold, per declared port and parameter of every block,
   // where its numbers are in `signals` and `params` (the views' rows).
   std::vector<BlockContext> views;
+  // The evaluation the views see (on the heap: the views keep its address).
+  std::unique_ptr<EvaluationPoint> at = std::make_unique<EvaluationPoint>();
   std::vector<const double*> in_ptrs;
   std::vector<double*> out_ptrs, param_ptrs;
 

@@ -48,7 +48,8 @@ std::unique_ptr<Context> Diagram::make_context(std::uint64_t seed) const {
 
 BlockContext Diagram::make_view(Context& c, const Slot& s) const {
   BlockContext v;
-  v.x_ = c.x.data() + s.x_offset;
+  v.at_ = c.at.get();
+  v.x_offset_ = s.x_offset;
   v.xd_ = c.xd.data() + s.xd_offset;
   v.cache_ = c.cache.data() + s.cache_offset;
   v.random_ = c.random.data() + s.random_offset;
@@ -61,11 +62,15 @@ BlockContext Diagram::make_view(Context& c, const Slot& s) const {
 }
 
 const BlockContext& Diagram::view(Context& c, size_t slot, double t_s, const double* x, bool major) const {
-  BlockContext& v = c.views[slot];
-  v.t_s_ = t_s;
-  v.major_ = major;
-  v.x_ = x + slots_[slot].x_offset;
-  return v;
+  at(c, t_s, x, major);
+  return c.views[slot];
+}
+
+void Diagram::at(Context& c, double t_s, const double* x, bool major) const {
+  EvaluationPoint& p = *c.at;
+  p.t_s = t_s;
+  p.x = x;
+  p.major = major;
 }
 
 void Diagram::refresh_derived(Context& c) const {
@@ -86,21 +91,24 @@ void Diagram::initialize(Context& c) const {
 // ---- evaluation -------------------------------------------------------------
 
 void Diagram::evaluate_outputs(Context& c, double t_s, const double* x, bool major) const {
+  at(c, t_s, x, major);
+  const BlockContext* views = c.views.data();
   for (int i : major ? state_phase_ : state_phase_minor_) {
     const auto k = static_cast<size_t>(i);
-    slots_[k].block->calc_state_outputs(view(c, k, t_s, x, major));
+    slots_[k].block->calc_state_outputs(views[k]);
   }
   for (int i : major ? direct_phase_ : direct_phase_minor_) {
     const auto k = static_cast<size_t>(i);
-    slots_[k].block->calc_direct_outputs(view(c, k, t_s, x, major));
+    slots_[k].block->calc_direct_outputs(views[k]);
   }
 }
 
 void Diagram::evaluate(Context& c, double t_s, const double* x, double* xdot, bool major) const {
   evaluate_outputs(c, t_s, x, major);
+  const BlockContext* views = c.views.data();
   for (int i : derivative_blocks_) {
     const auto k = static_cast<size_t>(i);
-    slots_[k].block->calc_derivatives(view(c, k, t_s, x, major), xdot + slots_[k].x_offset);
+    slots_[k].block->calc_derivatives(views[k], xdot + slots_[k].x_offset);
   }
 }
 

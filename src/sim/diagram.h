@@ -162,6 +162,7 @@ class Diagram {
   // The block's view of c, its array pointers set up once (make_context),
   // with time, stage and state of this call.
   const BlockContext& view(Context& c, size_t slot, double t_s, const double* x, bool major) const;
+  void at(Context& c, double t_s, const double* x, bool major) const;  // sets c's EvaluationPoint
   BlockContext make_view(Context& c, const Slot& s) const;
   int slot_of(std::string_view block) const;  // -1 when absent
   std::string resolve_alias(std::string_view name) const;

@@ -27,7 +27,8 @@ TEST(Registry, EveryBlockBuildsFromItsExampleAndDocumentsItself) {
     ASSERT_NO_THROW(b = t->make("example", example, load));
     EXPECT_NO_THROW(example.check_all_used());  // the example uses only keys the block knows
     EXPECT_EQ(b->type().empty(), false);
-    EXPECT_FALSE(b->outputs().empty());
+    // A block gives outputs, or is a sink (a publisher) that takes inputs.
+    EXPECT_TRUE(!b->outputs().empty() || !b->inputs().empty());
     for (const auto& p : b->inputs()) EXPECT_FALSE(p.doc.empty()) << "input " << p.name;
     for (const auto& p : b->outputs()) EXPECT_FALSE(p.doc.empty()) << "output " << p.name;
     for (const auto& p : b->params()) EXPECT_FALSE(p.doc.empty()) << "param " << p.name;
