@@ -69,7 +69,7 @@ target_compile_definitions(pheagle_cab PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED
 
 # Everything without a GL or window dependency, for tests and benchmarks.
 add_library(pheagle_core INTERFACE)
-target_link_libraries(pheagle_core INTERFACE pheagle_app pheagle_cab)
+target_link_libraries(pheagle_core INTERFACE pheagle_app pheagle_cab pheagle_net)
 
 # GL context backends, scene, HUD, frames, instructor UI.
 include(${PROJECT_SOURCE_DIR}/cmake/render_deps.cmake OPTIONAL)

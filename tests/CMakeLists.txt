@@ -41,6 +41,7 @@ if(TARGET cab_tests)
   add_dependencies(cab_tests pheagle)  # the CLI tests run the executable
 endif()
 pheagle_area_tests(batch)
+pheagle_area_tests(instructor)
 if(TARGET pheagle_render)
   pheagle_area_tests(render)
   if(TARGET render_tests)

@@ -112,6 +112,11 @@ void FlightSession::apply(const Command& c) {
       case CommandKind::kRecordStart:
       case CommandKind::kRecordStop:
       case CommandKind::kRecordToggle: apply_recording(c); return;  // notes its own result
+      case CommandKind::kForcesOff:
+        // No block declares a force output yet: nothing to switch, and the
+        // note says so rather than pretending.
+        note(c.describe() + ": this flight drives no force outputs; nothing to switch", false);
+        return;
     }
     note(c.describe(), false);
   } catch (const std::exception& e) {
@@ -204,7 +209,27 @@ bool FlightSession::tick() {
   stats_.frozen = sim_.frozen();
   stats_.sim_time_s = sim_.time_s();
   if (publisher_) publisher_(sim_, stats_);
+  publish_mirror();
   return !stats_.frozen;
+}
+
+void FlightSession::publish_mirror() {
+  if (!mirror_) return;
+  MirrorStatus m;
+  m.time_s = stats_.sim_time_s;
+  m.step = sim_.step_index();
+  m.paused = stats_.paused;
+  m.frozen = stats_.frozen;
+  m.crashed = stats_.crashed;
+  m.recording = stats_.recording;
+  m.time_scale = stats_.time_scale;
+  m.lateness_p99_us = stats_.lateness_p99_us;
+  m.overruns = stats_.overruns;
+  m.commands_applied = stats_.commands_applied;
+  m.command_errors = stats_.command_errors;
+  m.record_rows = stats_.record_rows;
+  m.message = stats_.message;
+  mirror_->publish(m, sim_.context().signals);
 }
 
 // A crash pauses the flight once, when a crashed_flag output first rises.
@@ -251,6 +276,7 @@ FlightStats FlightSession::run(const FlightRunOptions& o, const std::atomic<int>
   stats_.started_at_s = window_wall_start_s_;
   window_sim_start_s_ = sim_.time_s();
   if (publisher_) publisher_(sim_, stats_);
+  publish_mirror();
   while (stop.load(std::memory_order_relaxed) == 0) {
     if (o.duration_s > 0 && static_cast<double>(sim_.step_index() - first_step) * dt >= o.duration_s - 0.5 * dt) break;
     if (pacer) {

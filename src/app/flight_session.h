@@ -39,6 +39,7 @@
 #include "sim/executive.h"
 #include "sim/lateness_histogram.h"
 #include "sim/recording_control.h"
+#include "sim/signal_mirror.h"
 #include "sim/simulation.h"
 
 namespace pheagle {
@@ -101,6 +102,10 @@ class FlightSession {
   void set_recording(RecordingControl* r);
   using Publisher = std::function<void(const Simulation&, const FlightStats&)>;
   void set_publisher(Publisher p) { publisher_ = std::move(p); }
+  // A copy of every signal and the status after every tick, for another
+  // thread (the instructor server's subscriptions); sized from this
+  // flight's diagram. Null = none.
+  void set_mirror(SignalMirror* m) { mirror_ = m; }
   // Binds every "inceptor" host binding (io/inceptor_block.h) of a joystick
   // block to `joystick` and of any other block to `keyboard` (either may be
   // null); returns how many were bound.
@@ -131,6 +136,7 @@ class FlightSession {
   void record_timing(double step_us, double lateness_us);
   void track_stick();
   void note_recording();
+  void publish_mirror();
 
   Simulation& sim_;
   std::string vehicle_;
@@ -148,6 +154,7 @@ class FlightSession {
   std::vector<StepObserver*> observers_;
   RecordingControl* recording_ = nullptr;
   Publisher publisher_;
+  SignalMirror* mirror_ = nullptr;
   FlightStats stats_;
   bool stop_requested_ = false;
   std::vector<const double*> stick_times_;  // outputs meaning input_sample_time_s

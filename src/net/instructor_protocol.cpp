@@ -14,7 +14,7 @@ struct Name {
   const char* text;
   InstructorCommand command;
 };
-constexpr std::array<Name, 18> kNames{{
+constexpr std::array<Name, 19> kNames{{
     {"pause", InstructorCommand::pause},
     {"resume", InstructorCommand::resume},
     {"toggle_pause", InstructorCommand::toggle_pause},
@@ -33,6 +33,7 @@ constexpr std::array<Name, 18> kNames{{
     {"subscribe", InstructorCommand::subscribe},
     {"unsubscribe", InstructorCommand::unsubscribe},
     {"auth", InstructorCommand::auth},
+    {"describe", InstructorCommand::describe},
 }};
 
 // Bad request: thrown inside the parser only, turned into the error text.

@@ -19,6 +19,7 @@
 //   {"id":7,"cmd":"forces_off","on":true}
 //   {"id":8,"cmd":"subscribe","signals":["aircraft.alt_ft"],"rate_hz":10}
 //   {"id":9,"cmd":"unsubscribe"}
+//   {"id":10,"cmd":"describe"}    the flight: title, signals, tunable parameters
 //   {"cmd":"auth","token":"..."}    first line on a non-loopback listener
 // Replies: {"id":1,"ok":true} or {"id":1,"ok":false,"error":"..."}; a line
 // that is not JSON or not a request gets an error reply (id null when it
@@ -57,7 +58,7 @@ class LineFramer {
 
 enum class InstructorCommand {
   pause, resume, toggle_pause, reset, reset_params, stop, record_start, record_stop,
-  snapshot, restore, set_param, reposition, time_scale, flight, forces_off, subscribe, unsubscribe, auth
+  snapshot, restore, set_param, reposition, time_scale, flight, forces_off, subscribe, unsubscribe, auth, describe
 };
 const char* to_string(InstructorCommand c);
 

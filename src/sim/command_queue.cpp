@@ -51,6 +51,12 @@ Command Command::scale_time(double time_scale) {
   return c;
 }
 
+Command Command::set_forces_off(bool off) {
+  Command c = simple(CommandKind::kForcesOff);
+  c.forces_off = off;
+  return c;
+}
+
 std::string Command::describe() const {
   switch (kind) {
     case CommandKind::kPause: return "pause";
@@ -71,6 +77,7 @@ std::string Command::describe() const {
     case CommandKind::kReposition: return fmt::format("reposition alt {:g} ft, vt {:g} ft/s, heading {:g} rad", alt_ft, vt_fps, heading_rad);
     case CommandKind::kTimeScale: return fmt::format("time scale {:g}", time_scale);
     case CommandKind::kStop: return "stop";
+    case CommandKind::kForcesOff: return forces_off ? "forces off" : "forces on";
   }
   return "?";
 }

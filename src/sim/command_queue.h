@@ -2,7 +2,8 @@
 // Instructor commands, handed from the UI thread to the sim thread and
 // applied between steps (never inside one): pause, resume, reset to the
 // initial condition, snapshot and restore, a live parameter change,
-// parameter reset, reposition, time scale, recorder start/stop, stop.
+// parameter reset, reposition, time scale, recorder start/stop, forces
+// off/on (the cab's stick and pedal force outputs), stop.
 //
 // The queue is a fixed-capacity ring with one consumer, the sim thread,
 // whose pop() never locks or waits. Producers (the window thread, the flight
@@ -25,7 +26,7 @@ namespace pheagle {
 enum class CommandKind {
   kPause, kResume, kTogglePause, kReset, kSnapshot, kRestore,
   kSetParam, kResetParams, kReposition, kTimeScale, kStop,
-  kRecordStart, kRecordStop, kRecordToggle
+  kRecordStart, kRecordStop, kRecordToggle, kForcesOff
 };
 
 struct Command {
@@ -40,6 +41,7 @@ struct Command {
   // Reposition: NaN = keep.
   double alt_ft = NAN, vt_fps = NAN, heading_rad = NAN;
   double time_scale = 1;
+  bool forces_off = true;  // kForcesOff: true = force outputs to zero, false = give them back
 
   static Command simple(CommandKind k);
   static Command snapshot(int slot);
@@ -50,6 +52,7 @@ struct Command {
   static Command set_param(std::string_view block, std::string_view param, std::span<const double> values);
   static Command reposition(double alt_ft, double vt_fps, double heading_rad);
   static Command scale_time(double time_scale);
+  static Command set_forces_off(bool off);
 
   std::string_view block_name() const { return block.data(); }
   std::string_view param_name() const { return param.data(); }

@@ -1,0 +1,78 @@
+#pragma once
+// A flight with the instructor server in front of it, in process: the
+// server on 127.0.0.1 (any free port), the flight's mirror published after
+// every tick. Tests tick by hand (deterministic) or run the paced loop on a
+// thread of its own.
+#include <atomic>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "app/flight_session.h"
+#include "app/scenario.h"
+#include "net/instructor_server.h"
+#include "sim/signal_mirror.h"
+#include "sim/simulation.h"
+
+namespace pheagle::testing {
+
+// x' = u with u a tunable constant (RK4 is exact: x(t) = u t).
+inline std::unique_ptr<Simulation> integrator_sim(double dt_s = 0.01) {
+  Scenario sc = load_scenario_text(
+      "[sim]\ndt_s = " + std::to_string(dt_s) + "\nsolver = \"rk4\"\n"
+      "[blocks.u]\ntype = \"constant\"\nvalue = 1.0\n"
+      "[blocks.integ]\ntype = \"state_space\"\nA = [[0]]\nB = [[1]]\ninputs = { u = \"u.y\" }\n",
+      "integrator.toml", PHEAGLE_SOURCE_DIR);
+  auto sim = std::make_unique<Simulation>(std::move(sc.diagram), sc.solver);
+  sim->initialize();
+  return sim;
+}
+
+struct InstructedFlight {
+  Simulation& sim;
+  FlightSession& session;
+  std::shared_ptr<SignalMirror> mirror;
+  net::InstructorServer server;
+
+  InstructedFlight(Simulation& s, FlightSession& f, net::InstructorServerOptions o = {})
+      : sim(s), session(f), mirror(std::make_shared<SignalMirror>(s.context().signals.size())),
+        server(std::move(o), f.commands()) {
+    session.set_mirror(mirror.get());
+    server.set_flight({sim.shared_diagram(), mirror, "test flight"});
+  }
+  ~InstructedFlight() { session.set_mirror(nullptr); }
+};
+
+// The paced loop on its own thread until stopped.
+class FlightThread {
+ public:
+  FlightThread(FlightSession& f, double duration_s = 0) {
+    thread_ = std::thread([this, &f, duration_s] {
+      FlightRunOptions o;
+      o.realtime = true;
+      o.try_fifo = false;
+      o.duration_s = duration_s;
+      stats_ = f.run(o, stop_);
+    });
+  }
+  ~FlightThread() { join(); }
+  const FlightStats& join() {
+    if (thread_.joinable()) {
+      stop_.store(1);
+      thread_.join();
+    }
+    return stats_;
+  }
+  // Waits for the loop to end by itself (its duration).
+  const FlightStats& wait() {
+    if (thread_.joinable()) thread_.join();
+    return stats_;
+  }
+
+ private:
+  std::atomic<int> stop_{0};
+  FlightStats stats_;
+  std::thread thread_;
+};
+
+}  // namespace pheagle::testing
