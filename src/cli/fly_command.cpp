@@ -15,6 +15,7 @@
 
 #include "app/flight_assembly.h"
 #include "cli/data_file_option.h"
+#include "cli/instructor_option.h"
 #include "cli/subcommands.h"
 #include "io/joystick_source.h"
 #include "sim/data_dir.h"
@@ -42,6 +43,7 @@ struct FlyArgs {
   bool headless = false, realtime = false, no_record = false, panel = false, no_vsync = false;
   double fps = 5;
   double display_hz = 60;
+  InstructorArgs instructor;
 };
 
 bool have_display() {
@@ -85,7 +87,29 @@ int fly_in_window(const FlyArgs& a, const std::string& file) {
   o.charts = a.charts;
   o.record = !a.no_record;
   o.duration_s = a.duration_s;
-  FlightDirector director(std::move(o));
+  const FlightCatalog catalog = o.window.catalog;
+  FlightDirector* running = nullptr;
+  // A remote instructor chooses a catalog flight by name; the window loads it.
+  auto choose = [&catalog, &running](std::string_view name) -> std::string {
+    std::string error;
+    const std::string chosen = catalog_flight_named(catalog, name, &error);
+    if (chosen.empty()) return error;
+    FlyWindow* w = running ? running->window() : nullptr;
+    if (!w) return "flight: the window is not open yet";
+    w->request_flight({chosen, {}});
+    return "";
+  };
+  std::unique_ptr<net::InstructorServer> server;
+  // Made before the director, whose queue it feeds, so it outlives every flight.
+  FlightDirector director([&] {
+    DirectorOptions d = std::move(o);
+    d.on_flight = [&server](AssembledFlight& f) {
+      if (server) attach_instructor(*server, f);
+    };
+    return d;
+  }());
+  running = &director;
+  server = start_instructor(a.instructor, director.commands(), choose);
   spdlog::info("flying in real time: joystick when plugged in, else the mouse yoke (M) or the keyboard (arrows/WASD, Q/E, "
                "PgUp/PgDn, B brakes); "
                "F1 instructor panel, Esc ends");
@@ -122,6 +146,8 @@ int fly(const FlyArgs& a) {
   SwitchableRecorder* recorder = flight.recorder.get();
   if (sc.time_scale != 1) session.commands().push(Command::scale_time(sc.time_scale));
   if (recorder) recorder->start_recording(sim);
+  const std::unique_ptr<net::InstructorServer> instructor = start_instructor(a.instructor, session.commands());
+  if (instructor) attach_instructor(*instructor, flight);
   if (!a.headless)
     spdlog::warn("no display (DISPLAY and WAYLAND_DISPLAY are unset): flying off-screen instead; frames go to {}",
                  (out / "frames").string());
@@ -201,6 +227,7 @@ void add_fly_command(CLI::App& app, std::function<int()>& action) {
   c->add_flag("--realtime", a->realtime, "Headless: pace to the wall clock (default batch)");
   c->add_option("--fps", a->fps, "Headless: frames per simulated second (default 5)");
   c->add_flag("--no-record", a->no_record, "Do not write run.csv");
+  add_instructor_options(c, a->instructor);
   c->callback([&action, a] { action = [a] { return fly(*a); }; });
 }
 

@@ -59,11 +59,21 @@ struct Command {
   std::string describe() const;
 };
 
-class CommandQueue {
+// Where a producer sends commands: the queue itself in process, or a
+// network client that carries them to a queue on another machine (the
+// instructor panel draws against either).
+class CommandSink {
+ public:
+  virtual ~CommandSink() = default;
+  // false when the command could not be taken (queue full, not connected).
+  virtual bool push(const Command& c) = 0;
+};
+
+class CommandQueue : public CommandSink {
  public:
   static constexpr std::size_t kCapacity = 64;
   // Producer thread.
-  bool push(const Command& c);
+  bool push(const Command& c) override;
   // Consumer thread: false when empty.
   bool pop(Command* out);
   std::size_t size() const;

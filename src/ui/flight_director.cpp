@@ -130,6 +130,7 @@ DirectorReport FlightDirector::run(FlightRequest first, const std::atomic<int>& 
       win.frames().publish(cur.frame);
     });
     if (f->recorder && opt_.record && f->scenario.record.enabled) f->recorder->start_recording(*f->sim);
+    if (opt_.on_flight) opt_.on_flight(*f);
     {
       std::lock_guard<std::mutex> lock(mu_);
       flying_ = f->request.file;

@@ -17,10 +17,12 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "app/flight_assembly.h"
 #include "app/flight_session.h"
 #include "ui/fly_window.h"
 
@@ -33,6 +35,9 @@ struct DirectorOptions {
   bool record = true;       // start the recorder at each flight's start ([record] enabled)
   double duration_s = 0;    // per flight; 0 = until stopped
   bool try_fifo = true;
+  // Called on the sim thread as each flight is about to fly (the instructor
+  // server takes its diagram and mirror here).
+  std::function<void(AssembledFlight&)> on_flight;
 };
 
 struct DirectorReport {
@@ -59,6 +64,8 @@ class FlightDirector {
   // For tests, from another thread: the window once open (null before),
   // and the flights begun so far.
   FlyWindow* window() const { return window_.load(); }
+  // The queue every flight of this window drains (remote producers push here).
+  CommandQueue& commands() { return commands_; }
   int flights_started() const { return flights_started_.load(); }
   // The scenario file now flying ("" between flights).
   std::string flying() const;

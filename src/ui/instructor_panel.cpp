@@ -18,7 +18,7 @@ constexpr std::size_t kHistory = 600;  // samples per chart (10 s at 60 fps)
 
 constexpr double kFpsPerKt = 1.6878098571;
 
-InstructorPanel::InstructorPanel(FlightInfo flight, const FlightCatalog& catalog, CommandQueue& commands,
+InstructorPanel::InstructorPanel(FlightInfo flight, const FlightCatalog& catalog, CommandSink& commands,
                                  RequestFlight request)
     : flight_(std::move(flight)), catalog_(catalog), commands_(commands), request_(std::move(request)) {
   for (const auto& p : flight_.params) edits_.emplace_back(p.initial.begin(), p.initial.end());
@@ -223,7 +223,7 @@ void InstructorPanel::draw(const FlyFrame& f, const PanelStatus& st) {
 #else  // no Dear ImGui: the panel is absent, the window flies without it
 
 namespace pheagle {
-InstructorPanel::InstructorPanel(FlightInfo flight, const FlightCatalog& catalog, CommandQueue& commands,
+InstructorPanel::InstructorPanel(FlightInfo flight, const FlightCatalog& catalog, CommandSink& commands,
                                  RequestFlight request)
     : flight_(std::move(flight)), catalog_(catalog), commands_(commands), request_(std::move(request)) {}
 void InstructorPanel::draw(const FlyFrame&, const PanelStatus&) {}

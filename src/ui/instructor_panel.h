@@ -6,8 +6,9 @@
 // statistics and latency, the stick and control positions, strip charts of
 // chosen signals, and every tunable parameter of the diagram with set and
 // reset. It never touches the simulation: every change is a Command pushed
-// to the queue, which the sim thread applies between steps, and a new
-// flight is a FlightRequest the flight's runner loads.
+// to a CommandSink (the flight's queue, which the sim thread applies between
+// steps, or `pheagle instructor`'s network client), and a new flight is a
+// FlightRequest the flight's runner loads.
 #include <functional>
 #include <string>
 #include <vector>
@@ -33,7 +34,7 @@ struct PanelStatus {
 class InstructorPanel {
  public:
   using RequestFlight = std::function<void(FlightRequest)>;
-  InstructorPanel(FlightInfo flight, const FlightCatalog& catalog, CommandQueue& commands, RequestFlight request);
+  InstructorPanel(FlightInfo flight, const FlightCatalog& catalog, CommandSink& commands, RequestFlight request);
   // Inside an ImGui frame (between NewFrame and Render).
   void draw(const FlyFrame& f, const PanelStatus& status);
 
@@ -43,7 +44,7 @@ class InstructorPanel {
   void draw_recorder(const FlightStats& s);
   FlightInfo flight_;
   const FlightCatalog& catalog_;
-  CommandQueue& commands_;
+  CommandSink& commands_;
   RequestFlight request_;
   int aircraft_ = 0, model_ = 0, start_ = 0;  // catalog menu choices
   float trim_alt_ft_ = 5000, trim_kt_ = 104, trim_hdg_deg_ = 0;
