@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 namespace pheagle::net {
 namespace {
@@ -201,6 +202,50 @@ std::string error_reply(std::optional<std::int64_t> id, std::string_view message
   j["ok"] = false;
   j["error"] = std::string(message);
   // Replace invalid UTF-8 (a client's garbage echoed in a message) instead of throwing.
+  return j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+std::string encode_command(const Command& c, std::optional<std::int64_t> id) {
+  json j;
+  if (id) j["id"] = *id;
+  const auto cmd = [&](InstructorCommand k) { j["cmd"] = to_string(k); };
+  switch (c.kind) {
+    case CommandKind::kPause: cmd(InstructorCommand::pause); break;
+    case CommandKind::kResume: cmd(InstructorCommand::resume); break;
+    case CommandKind::kTogglePause: cmd(InstructorCommand::toggle_pause); break;
+    case CommandKind::kReset: cmd(InstructorCommand::reset); break;
+    case CommandKind::kResetParams: cmd(InstructorCommand::reset_params); break;
+    case CommandKind::kStop: cmd(InstructorCommand::stop); break;
+    case CommandKind::kRecordStart: cmd(InstructorCommand::record_start); break;
+    case CommandKind::kRecordStop: cmd(InstructorCommand::record_stop); break;
+    case CommandKind::kRecordToggle: return "";
+    case CommandKind::kSnapshot:
+    case CommandKind::kRestore:
+      cmd(c.kind == CommandKind::kSnapshot ? InstructorCommand::snapshot : InstructorCommand::restore);
+      j["slot"] = c.slot;
+      break;
+    case CommandKind::kSetParam:
+      if (c.num_values < 0) return "";
+      cmd(InstructorCommand::set_param);
+      j["block"] = std::string(c.block_name());
+      j["param"] = std::string(c.param_name());
+      j["values"] = std::vector<double>(c.values.begin(), c.values.begin() + c.num_values);
+      break;
+    case CommandKind::kReposition:
+      cmd(InstructorCommand::reposition);
+      if (std::isfinite(c.alt_ft)) j["alt_ft"] = c.alt_ft;
+      if (std::isfinite(c.vt_fps)) j["vt_fps"] = c.vt_fps;
+      if (std::isfinite(c.heading_rad)) j["heading_deg"] = c.heading_rad * 180 / std::numbers::pi;
+      break;
+    case CommandKind::kTimeScale:
+      cmd(InstructorCommand::time_scale);
+      j["scale"] = c.time_scale;
+      break;
+    case CommandKind::kForcesOff:
+      cmd(InstructorCommand::forces_off);
+      j["on"] = c.forces_off;
+      break;
+  }
   return j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
 }
 

@@ -32,6 +32,8 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/command_queue.h"
+
 namespace pheagle::net {
 
 // Splits a byte stream into lines of at most max_line_bytes (not counting
@@ -92,6 +94,12 @@ InstructorParse parse_instructor_line(std::string_view line);
 
 std::string ok_reply(std::optional<std::int64_t> id);
 std::string error_reply(std::optional<std::int64_t> id, std::string_view message);
+
+// A queue command as the request line that asks a remote flight for it
+// (what `pheagle instructor` sends for the panel's buttons); "" for
+// kRecordToggle, which the protocol leaves to the sender (record_start or
+// record_stop), and for a set_param that does not fit (num_values < 0).
+std::string encode_command(const Command& c, std::optional<std::int64_t> id = std::nullopt);
 
 // Equal strings, in a time that depends only on the lengths, not on where
 // they first differ (a token compare must not leak a prefix match).
