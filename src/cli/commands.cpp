@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add_run_command(app, action);
   add_blocks_commands(app, action);
   add_fly_command(app, action);
+  add_instructor_command(app, action);
   add_joystick_command(app, action);
   add_analysis_commands(app, action);
   add_plot_command(app, action);

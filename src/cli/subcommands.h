@@ -12,6 +12,7 @@ namespace pheagle::cli {
 void add_run_command(CLI::App& app, std::function<int()>& action);     // pheagle run
 void add_blocks_commands(CLI::App& app, std::function<int()>& action);  // pheagle blocks, help
 void add_fly_command(CLI::App& app, std::function<int()>& action);      // pheagle fly
+void add_instructor_command(CLI::App& app, std::function<int()>& action);  // pheagle instructor
 void add_joystick_command(CLI::App& app, std::function<int()>& action); // pheagle joystick
 void add_analysis_commands(CLI::App& app, std::function<int()>& action);  // trim linearize modes sweep identify rootlocus
 void add_plot_command(CLI::App& app, std::function<int()>& action);       // pheagle plot
