@@ -99,17 +99,19 @@ int fly_in_window(const FlyArgs& a, const std::string& file) {
     w->request_flight({chosen, {}});
     return "";
   };
-  std::unique_ptr<net::InstructorServer> server;
-  // Made before the director, whose queue it feeds, so it outlives every flight.
+  // The server feeds the director's queue, so it is made after the director
+  // and goes before it; each flight's hook hands it the flight.
+  net::InstructorServer* instructor = nullptr;
   FlightDirector director([&] {
     DirectorOptions d = std::move(o);
-    d.on_flight = [&server](AssembledFlight& f) {
-      if (server) attach_instructor(*server, f);
+    d.on_flight = [&instructor](AssembledFlight& f) {
+      if (instructor) attach_instructor(*instructor, f);
     };
     return d;
   }());
   running = &director;
-  server = start_instructor(a.instructor, director.commands(), choose);
+  const std::unique_ptr<net::InstructorServer> server = start_instructor(a.instructor, director.commands(), choose);
+  instructor = server.get();
   spdlog::info("flying in real time: joystick when plugged in, else the mouse yoke (M) or the keyboard (arrows/WASD, Q/E, "
                "PgUp/PgDn, B brakes); "
                "F1 instructor panel, Esc ends");
