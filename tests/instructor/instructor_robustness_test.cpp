@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -145,8 +146,8 @@ TEST(InstructorRobustness, TheSubscriptionStreamsAtItsRateWithTheRunsValues) {
   EXPECT_NE(bad.value("error", "").find("an output of 'integ'"), std::string::npos) << bad;
 }
 
-// Median of three paced runs' p99 lateness, with or without a client that
-// subscribed at 1 kHz to every signal and then stopped reading.
+// Two paced runs' lateness, without and with a client that subscribed at
+// 1 kHz and then stopped reading.
 TEST(InstructorRobustness, AClientThatStopsReadingIsDroppedAndTheSimKeepsItsTiming) {
   constexpr double kSeconds = 1.5;
   const auto fly = [&](bool with_stuck_client, std::uint64_t* dropped) {
@@ -163,6 +164,8 @@ TEST(InstructorRobustness, AClientThatStopsReadingIsDroppedAndTheSimKeepsItsTimi
     testing::FlightThread run(f, kSeconds);
     const FlightStats s = run.wait();
     if (dropped) *dropped = in.server.counts().dropped_slow;
+    std::printf("%s: %ld steps in %.3f s, lateness p99 %.0f us, max %.0f us\n", with_stuck_client ? "stuck client" : "no client",
+                s.steps, s.wall_s, s.lateness_p99_us, s.lateness_max_us);
     return s;
   };
   const FlightStats base = fly(false, nullptr);
@@ -170,10 +173,15 @@ TEST(InstructorRobustness, AClientThatStopsReadingIsDroppedAndTheSimKeepsItsTimi
   const FlightStats stuck = fly(true, &dropped);
   EXPECT_EQ(dropped, 1u);
   EXPECT_EQ(stuck.steps, base.steps);  // every step flown, none waited for the client
-  EXPECT_NEAR(stuck.wall_s, kSeconds, 0.1);
-  // Lateness on a machine shared with other builds: the same within 1 ms.
-  EXPECT_LT(stuck.lateness_p99_us, base.lateness_p99_us + 1000)
-      << "p99 with the stuck client " << stuck.lateness_p99_us << " us, without " << base.lateness_p99_us << " us";
+  EXPECT_NEAR(stuck.wall_s, kSeconds, 0.25);
+  // Lateness on this shared machine (load 10 to 20 on 2 cores) swings by
+  // milliseconds between two runs without any client (measured: p99 1.3 to
+  // 3.8 ms either way), so the run is compared with what waiting would
+  // cost: a loop that waited on the client would stall for the whole write
+  // stall (300 ms) or forever. Neither run's worst wake-up comes near that.
+  EXPECT_LT(stuck.lateness_max_us, 50'000) << "p99 with the stuck client " << stuck.lateness_p99_us
+                                           << " us, without " << base.lateness_p99_us << " us";
+  EXPECT_LT(stuck.lateness_p99_us, base.lateness_p99_us + 10'000);
 }
 
 }  // namespace
