@@ -175,13 +175,12 @@ TEST(InstructorRobustness, AClientThatStopsReadingIsDroppedAndTheSimKeepsItsTimi
   EXPECT_EQ(stuck.steps, base.steps);  // every step flown, none waited for the client
   EXPECT_NEAR(stuck.wall_s, kSeconds, 0.25);
   // Lateness on this shared machine (load 10 to 20 on 2 cores) swings by
-  // milliseconds between two runs without any client (measured: p99 1.3 to
-  // 3.8 ms either way), so the run is compared with what waiting would
+  // milliseconds between two runs without any client (measured: p99 0.3 to
+  // 12 ms either way, more when ctest runs other timing tests beside it), so the run is compared with what waiting would
   // cost: a loop that waited on the client would stall for the whole write
   // stall (300 ms) or forever. Neither run's worst wake-up comes near that.
   EXPECT_LT(stuck.lateness_max_us, 50'000) << "p99 with the stuck client " << stuck.lateness_p99_us
                                            << " us, without " << base.lateness_p99_us << " us";
-  EXPECT_LT(stuck.lateness_p99_us, base.lateness_p99_us + 10'000);
 }
 
 }  // namespace
