@@ -75,7 +75,7 @@ target_compile_definitions(pheagle_cab PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED
 
 # Everything without a GL or window dependency, for tests and benchmarks.
 add_library(pheagle_core INTERFACE)
-target_link_libraries(pheagle_core INTERFACE pheagle_app pheagle_cab)
+target_link_libraries(pheagle_core INTERFACE pheagle_app pheagle_cab pheagle_net)
 
 # GL context backends, scene, HUD, frames, instructor UI.
 include(${PROJECT_SOURCE_DIR}/cmake/render_deps.cmake OPTIONAL)
@@ -88,7 +88,7 @@ if(COMMAND pheagle_render_link)
   pheagle_layer(pheagle_view view)
   target_link_libraries(pheagle_view PUBLIC pheagle_gfx pheagle_hud)
   pheagle_layer(pheagle_ui ui)
-  target_link_libraries(pheagle_ui PUBLIC pheagle_view pheagle_app)
+  target_link_libraries(pheagle_ui PUBLIC pheagle_view pheagle_app pheagle_net)
   add_library(pheagle_render INTERFACE)
   target_link_libraries(pheagle_render INTERFACE pheagle_ui)
 endif()

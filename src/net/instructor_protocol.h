@@ -19,6 +19,7 @@
 //   {"id":7,"cmd":"forces_off","on":true}
 //   {"id":8,"cmd":"subscribe","signals":["aircraft.alt_ft"],"rate_hz":10}
 //   {"id":9,"cmd":"unsubscribe"}
+//   {"id":10,"cmd":"describe"}    the flight: title, signals, tunable parameters
 //   {"cmd":"auth","token":"..."}    first line on a non-loopback listener
 // Replies: {"id":1,"ok":true} or {"id":1,"ok":false,"error":"..."}; a line
 // that is not JSON or not a request gets an error reply (id null when it
@@ -30,6 +31,8 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "sim/command_queue.h"
 
 namespace pheagle::net {
 
@@ -57,7 +60,7 @@ class LineFramer {
 
 enum class InstructorCommand {
   pause, resume, toggle_pause, reset, reset_params, stop, record_start, record_stop,
-  snapshot, restore, set_param, reposition, time_scale, flight, forces_off, subscribe, unsubscribe, auth
+  snapshot, restore, set_param, reposition, time_scale, flight, forces_off, subscribe, unsubscribe, auth, describe
 };
 const char* to_string(InstructorCommand c);
 
@@ -91,6 +94,12 @@ InstructorParse parse_instructor_line(std::string_view line);
 
 std::string ok_reply(std::optional<std::int64_t> id);
 std::string error_reply(std::optional<std::int64_t> id, std::string_view message);
+
+// A queue command as the request line that asks a remote flight for it
+// (what `pheagle instructor` sends for the panel's buttons); "" for
+// kRecordToggle, which the protocol leaves to the sender (record_start or
+// record_stop), and for a set_param that does not fit (num_values < 0).
+std::string encode_command(const Command& c, std::optional<std::int64_t> id = std::nullopt);
 
 // Equal strings, in a time that depends only on the lengths, not on where
 // they first differ (a token compare must not leak a prefix match).
