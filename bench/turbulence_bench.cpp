@@ -8,9 +8,12 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <string>
 
+#include "app/scenario.h"
 #include "fdm/sixdof_model.h"
 #include "fdm/weather/turbulence_generator.h"
+#include "sim/simulation.h"
 
 namespace pheagle {
 namespace {
@@ -115,5 +118,37 @@ BENCHMARK(BM_NavionRk4StepDrydenTurbulence);
 
 }  // namespace
 }  // namespace pheagle
+
+// Through the blocks, as a scenario flies it (issue 17's number, measured
+// where it is paid): the Navion trimmed at 176 ft/s, 3000 ft, hands off, in
+// still air and with `[atmosphere] turbulence = "moderate"` (the turbulence
+// block, its quat input, the 6-DOF's wind and gust-rate inputs). The ratio
+// of the two is the number docs/performance.md reports.
+namespace scenario_step {
+
+pheagle::Simulation navion(const std::string& atmosphere) {
+  const std::string text = "[sim]\ndt_s = 0.01\nsolver = \"rk4\"\n[aircraft]\nsad = \"navion.sad\"\n" + atmosphere +
+                           "[trim]\nvt_fps = 176\nalt_ft = 3000\n";
+  pheagle::Scenario s = pheagle::load_scenario_text(text, "bench.toml", std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios");
+  pheagle::Simulation sim(std::move(s.diagram), s.solver, 1);
+  sim.initialize();
+  return sim;
+}
+
+void run(benchmark::State& state, const std::string& atmosphere) {
+  pheagle::Simulation sim = navion(atmosphere);
+  const auto start = sim.save();
+  for (auto _ : state)
+    if (!sim.step() || sim.step_index() > 100'000) sim.restore(*start);
+}
+
+void BM_NavionScenarioStepStillAir(benchmark::State& state) { run(state, ""); }
+void BM_NavionScenarioStepModerateTurbulence(benchmark::State& state) {
+  run(state, "[atmosphere]\nturbulence = \"moderate\"\n");
+}
+BENCHMARK(BM_NavionScenarioStepStillAir);
+BENCHMARK(BM_NavionScenarioStepModerateTurbulence);
+
+}  // namespace scenario_step
 
 BENCHMARK_MAIN();

@@ -9,7 +9,9 @@
 #include <fmt/format.h>
 
 #include "fdm/sad_file.h"
+#include "app/scenario_weather.h"
 #include "app/trim_scenario.h"
+#include "fdm/sixdof_block.h"
 #include "sim/data_dir.h"
 #include "sim/output_path.h"
 #include "sim/run_limits.h"
@@ -57,6 +59,15 @@ Config default_atmosphere(const Config& aircraft, const LoadContext& load, const
   return Config::parse(fmt::format("match_density_slugft3 = {:.17g}\nmatch_alt_ft = {:.17g}\n",
                                    sad.density_slugft3, sad.alt_ft),
                        origin + " (the SAD's atmosphere)");
+}
+
+// Where the 6-DOF starts: the flight condition its turbulence is built for.
+WeatherFlightCondition weather_flight_condition(const DiagramBuilder& builder) {
+  const auto* ac = dynamic_cast<const SixDofBlock*>(builder.find_block("aircraft"));
+  PHEAGLE_ASSERT(ac != nullptr);
+  const SixDofInitialCondition& ic = ac->initial_condition();
+  return {ic.alt_ft, std::sqrt(ic.u_fps * ic.u_fps + ic.v_fps * ic.v_fps + ic.w_fps * ic.w_fps),
+          ac->model().sad.span_ft};
 }
 
 Config constant_source_table(double value) {
@@ -274,7 +285,8 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     params.merge_from(root.table("initial"));
     params.mark_used("model");
     const Config atmosphere = root.table("atmosphere");
-    const Config air = atmosphere.keys().empty() ? default_atmosphere(aircraft, load, origin) : atmosphere;
+    // Weather keys ([atmosphere] turbulence, wind_*: app/scenario_weather.h) are not the air's.
+    const Config air = atmosphere_has_air_keys(atmosphere) ? atmosphere : default_atmosphere(aircraft, load, origin);
     if (root.has("trim")) {  // [trim]: start from a trim point (fdm/trim_scenario.h)
       check_initial_with_trim(root.table("initial"), root.table("trim"));
       s.trim = trim_scenario_aircraft(root.table("trim"), params, air, registry, load);
@@ -284,6 +296,7 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     add_block_from_table(builder, "atmosphere", air, registry, load, "atmosphere");
     builder.connect("atmosphere", "alt_ft", "aircraft.alt_ft");
     builder.connect("aircraft", "density_slugft3", "atmosphere.density_slugft3");
+    add_scenario_weather(builder, atmosphere, weather_flight_condition(builder), registry, load);
   }
 
   if (!has_aircraft && root.has("trim"))

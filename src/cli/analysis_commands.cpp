@@ -36,6 +36,7 @@
 #include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "fdm/sixdof_block.h"
+#include "app/sad_scenario.h"
 #include "app/scenario.h"
 #include "sim/simulation.h"
 #include "sim/option_quantity.h"
@@ -62,7 +63,7 @@ struct ScenarioArgs {
 };
 
 void add_scenario_options(CLI::App* cmd, ScenarioArgs& a, bool trim_options) {
-  cmd->add_option("scenario", a.scenario, "Scenario file (TOML; a shipped one by name)")->required()->transform(data_file("scenarios", "scenario file"));
+  cmd->add_option("scenario", a.scenario, "Scenario file (TOML; a shipped one by name), or a bare SAD file (the 6-DOF at its trim point)")->required()->transform(data_file("scenarios", "scenario file"));
   cmd->add_option("--set", a.sets, "Override a scenario key, e.g. --set sim.dt_s=0.005");
   if (!trim_options) return;
   cmd->add_option("--speed", a.trim.speed, "Trim true airspeed, ft/s or with a unit (\"90 kt\"); default the scenario's [trim] or the SAD's U1");
@@ -70,6 +71,13 @@ void add_scenario_options(CLI::App* cmd, ScenarioArgs& a, bool trim_options) {
   cmd->add_option("--gamma", a.trim.gamma, "Flight path angle, rad or with a unit (\"3 deg\"), + climbing");
   cmd->add_option("--bank", a.trim.bank, "Bank angle of a steady coordinated turn (\"30 deg\")");
   cmd->add_option("--turn-rate", a.trim.turn_rate, "Turn rate of a steady coordinated turn (\"3 deg/s\"), instead of --bank");
+}
+
+// The scenario file's text as a Config; a bare SAD file reads as the
+// scenario that flies it at its own trim point (app/sad_scenario.h).
+Config scenario_config(const ScenarioArgs& a) {
+  if (is_sad_file(a.scenario)) return Config::parse(sad_scenario_text(a.scenario), a.scenario);
+  return Config::load_file(a.scenario);
 }
 
 // Loads the scenario; with trim = true it always has [trim] (the command's
@@ -81,7 +89,7 @@ Scenario load(const ScenarioArgs& a, bool trim) {
     throw InputError(SourcePlace{"--bank", 0, 0}, "steady turn", "either --bank or --turn-rate",
                      "both (--bank " + a.trim.bank + ", --turn-rate " + a.trim.turn_rate + ")");
   if (trim) {
-    const Config file = Config::load_file(a.scenario);
+    const Config file = scenario_config(a);
     const Config t = file.table("trim");
     auto set = [&](const char* key, const std::string& v, std::initializer_list<const char*> clears) {
       if (v.empty()) return;
@@ -105,6 +113,8 @@ Scenario load(const ScenarioArgs& a, bool trim) {
         a.trim.bank.empty() && a.trim.turn_rate.empty())
       o.push_back({"trim.gamma", "0"});
   }
+  if (is_sad_file(a.scenario))
+    return load_scenario_text(sad_scenario_text(a.scenario), a.scenario, fs::path(a.scenario).parent_path(), o);
   return load_scenario(a.scenario, o);
 }
 
@@ -156,7 +166,7 @@ struct LinearizeCmd {
 // (which the loader then refuses with its message).
 bool wants_trim(const ScenarioArgs& a) {
   const TrimArgs& t = a.trim;
-  return Config::load_file(a.scenario).has("aircraft") || !t.speed.empty() || !t.alt.empty() ||
+  return scenario_config(a).has("aircraft") || !t.speed.empty() || !t.alt.empty() ||
          !t.gamma.empty() || !t.bank.empty() || !t.turn_rate.empty();
 }
 

@@ -1,10 +1,12 @@
 // Registers this family's block types with the scenario language: the SAD
 // 6-DOF ("sixdof"), the US 1976 atmosphere ("atmosphere"), the landing gear
-// ("ground_contact") and the engine-propeller thrust ("propeller").
+// ("ground_contact"), the engine-propeller thrust ("propeller") and the
+// weather ("steady_wind", "discrete_gust", "turbulence").
 #include "fdm/atmosphere_block.h"
 #include "fdm/ground_contact.h"
 #include "fdm/propeller.h"
 #include "fdm/sixdof_block.h"
+#include "fdm/weather/weather_blocks.h"
 #include "sim/block_registry.h"
 
 namespace pheagle {
@@ -14,6 +16,9 @@ void register_flight_model_blocks(BlockRegistry& registry) {
   registry.add(atmosphere_block_type());
   registry.add(ground_contact_block_type());
   registry.add(propeller_block_type());
+  registry.add(steady_wind_block_type());
+  registry.add(discrete_gust_block_type());
+  registry.add(turbulence_block_type());
 }
 
 }  // namespace pheagle

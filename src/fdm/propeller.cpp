@@ -74,6 +74,15 @@ double checked(const Config& p, const char* key, const char* unit, double lo, do
 
 }  // namespace
 
+PropellerParams parse_propeller_params(const Config& p) {
+  PropellerParams pp;
+  pp.static_thrust_lbf = checked(p, "static_thrust_lbf", "lbf", 0, 1e6, "a static thrust from 0 to 1e6 lbf");
+  pp.power_hp = checked(p, "power_hp", "", 0, 1e5, "a power from 0 to 100000 hp");
+  pp.efficiency =
+      p.has("efficiency") ? checked(p, "efficiency", "", 0, 1, "a propulsive efficiency from 0 to 1") : 0.8;
+  return pp;
+}
+
 BlockType propeller_block_type() {
   return BlockType{
       "propeller", "flight model",
@@ -83,14 +92,7 @@ BlockType propeller_block_type() {
       "T = throttle min(T0, efficiency P / V);  force_body_lbf = (T, 0, 0)",
       "static_thrust_lbf = 850\npower_hp = 205\nefficiency = 0.8\n",
       [](const std::string& name, const Config& p, const LoadContext&) -> std::unique_ptr<Block> {
-        PropellerParams pp;
-        pp.static_thrust_lbf =
-            checked(p, "static_thrust_lbf", "lbf", 0, 1e6, "a static thrust from 0 to 1e6 lbf");
-        pp.power_hp = checked(p, "power_hp", "", 0, 1e5, "a power from 0 to 100000 hp");
-        pp.efficiency = p.has("efficiency")
-                            ? checked(p, "efficiency", "", 0, 1, "a propulsive efficiency from 0 to 1")
-                            : 0.8;
-        return std::make_unique<PropellerBlock>(name, pp);
+        return std::make_unique<PropellerBlock>(name, parse_propeller_params(p));
       }};
 }
 

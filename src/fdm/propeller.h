@@ -39,6 +39,11 @@ struct PropellerParams {
   double efficiency = 0.8;
 };
 
+// The parameters of a propeller table (the block's keys, or a model file
+// such as aircraft/navion_propeller.toml that the 6-DOF reads): checked, with
+// file:line on bad input. Reads static_thrust_lbf, power_hp, efficiency (0.8).
+PropellerParams parse_propeller_params(const Config& p);
+
 // The thrust law above, for the block and for tests.
 double propeller_thrust_lbf(const PropellerParams& p, double throttle, double vt_fps,
                             double density_slugft3);

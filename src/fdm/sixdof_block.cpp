@@ -3,6 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <optional>
+
+#include "fdm/propeller.h"
 
 #include "sim/input_error.h"
 #include "sim/units.h"
@@ -37,6 +40,10 @@ SixDofBlock::SixDofBlock(std::string name, const SixDofModel& model,
                           "external force in body axes (gear, engines, turbulence)", true);
   P.moment = declare_input("moment_body_ftlbf", 3, "ft-lbf", true,
                            "external moment about the cg, body axes", true);
+  P.wind = declare_input("wind_ned_fps", 3, "ft/s", true,
+                         "air mass velocity, NED (steady wind + turbulence); unconnected: still air", true);
+  P.gust_rate = declare_input("gust_rate_body_radps", 3, "rad/s", true,
+                              "the air's rotation p_g q_g r_g, body axes (turbulence)", true);
 
   P.north = declare_output("north_ft", 1, "ft", false, "position north");
   P.east = declare_output("east_ft", 1, "ft", false, "position east");
@@ -57,6 +64,8 @@ SixDofBlock::SixDofBlock(std::string name, const SixDofModel& model,
   P.ve = declare_output("veast_fps", 1, "ft/s", false, "velocity east");
   P.vd = declare_output("vdown_fps", 1, "ft/s", false, "velocity down");
   P.quat = declare_output("quat", 4, "1", false, "body-from-NED quaternion q0 q1 q2 q3");
+  P.alpha_stall = declare_output("alpha_stall_rad", 1, "rad", false,
+                                 "stall angle of the stall table (90 deg without one: no stall)");
 
   P.qbar = declare_output("qbar_psf", 1, "psf", true, "dynamic pressure");
   P.nz = declare_output("nz_g", 1, "g", true, "normal load factor -a_z/g0 (1 in level flight)");
@@ -71,6 +80,8 @@ SixDofBlock::SixDofBlock(std::string name, const SixDofModel& model,
   P.pdot = declare_output("pdot_radps2", 1, "rad/s^2", true, "dp/dt");
   P.qdot = declare_output("qdot_radps2", 1, "rad/s^2", true, "dq/dt");
   P.rdot = declare_output("rdot_radps2", 1, "rad/s^2", true, "dr/dt");
+  P.stall_margin = declare_output("stall_margin_rad", 1, "rad", true,
+                                  "alpha_stall_rad - air-relative alpha (< 0: stalled)");
 
   for (const char* s : {"north_ft", "east_ft", "down_ft", "u_fps", "v_fps", "w_fps"})
     declare_continuous_state(s, std::string(s).ends_with("_ft") ? "ft" : "ft/s");
@@ -78,10 +89,19 @@ SixDofBlock::SixDofBlock(std::string name, const SixDofModel& model,
   const int q0 = declare_quaternion_state("");  // q0..q3, renormalized by the framework
   PHEAGLE_ASSERT(q0 == rb::kQ0);
 
-  throttle_thrust_lbf_ = declare_param("throttle_thrust_lbf", model.throttle_thrust_lbf, "lbf", true,
-                                       "thrust per unit throttle away from throttle_trim");
-  throttle_trim_ = declare_param("throttle_trim", model.throttle_trim, "1", true,
-                                 "throttle at which thrust equals the SAD trim drag");
+  if (model.use_propeller) {
+    static_thrust_lbf_ = declare_param("static_thrust_lbf", model.propeller.static_thrust_lbf, "lbf", true,
+                                       "engine + propeller: full-throttle thrust at rest, sea level");
+    power_hp_ = declare_param("power_hp", model.propeller.power_hp, "hp", true,
+                              "engine + propeller: full-throttle shaft power, sea level");
+    efficiency_ = declare_param("efficiency", model.propeller.efficiency, "1", true,
+                                "engine + propeller: propulsive efficiency at speed");
+  } else {
+    throttle_thrust_lbf_ = declare_param("throttle_thrust_lbf", model.throttle_thrust_lbf, "lbf", true,
+                                         "thrust per unit throttle away from throttle_trim");
+    throttle_trim_ = declare_param("throttle_trim", model.throttle_trim, "1", true,
+                                   "throttle at which thrust equals the SAD trim drag");
+  }
   const double values[12] = {ic.alt_ft,  ic.north_ft,  ic.east_ft, ic.u_fps,   ic.v_fps,   ic.w_fps,
                              ic.phi_rad, ic.theta_rad, ic.psi_rad, ic.p_radps, ic.q_radps, ic.r_radps};
   const char* names[12] = {"alt_ft", "north_ft", "east_ft", "u_fps", "v_fps", "w_fps",
@@ -119,6 +139,7 @@ void SixDofBlock::calc_state_outputs(const BlockContext& c) const {
   c.out(P.r)[0] = x[rb::kR];
   const Quaternion4 q = x.segment<4>(rb::kQ0);
   for (int i = 0; i < 4; ++i) c.out(P.quat)[i] = q[i];
+  c.out(P.alpha_stall)[0] = alpha_stall_rad();
   // The trigonometry below is most of this block's output cost; inside
   // solver stages it is skipped unless a wired block reads it (BlockContext::wanted).
   if (c.wanted(P.phi) || c.wanted(P.theta) || c.wanted(P.psi)) {
@@ -153,8 +174,19 @@ void SixDofBlock::calc_direct_outputs(const BlockContext& c) const {
   const double* m = c.in(P.moment);
   u.force_body_lbf = Eigen::Vector3d(f[0], f[1], f[2]);
   u.moment_body_ftlbf = Eigen::Vector3d(m[0], m[1], m[2]);
+  const double* wind = c.in(P.wind);
+  const double* gust_rate = c.in(P.gust_rate);
+  u.wind_ned_fps = Eigen::Vector3d(wind[0], wind[1], wind[2]);
+  u.gust_rate_body_radps = Eigen::Vector3d(gust_rate[0], gust_rate[1], gust_rate[2]);
   // The throttle law flown: this context's (live-tunable) values, not the model's.
-  const SixDofThrottleLaw throttle{c.param(throttle_thrust_lbf_), c.param(throttle_trim_)};
+  SixDofThrottleLaw throttle;
+  if (model_.use_propeller) {
+    throttle.use_propeller = true;
+    throttle.propeller = {c.param(static_thrust_lbf_), c.param(power_hp_), c.param(efficiency_)};
+  } else {
+    throttle.thrust_lbf = c.param(throttle_thrust_lbf_);
+    throttle.trim = c.param(throttle_trim_);
+  }
   double* xdot = c.cache(xdot_);
   SixDofAux aux;
   sixdof_derivatives(model_, throttle, c.x(), u, xdot, &aux);
@@ -169,6 +201,11 @@ void SixDofBlock::calc_direct_outputs(const BlockContext& c) const {
   c.out(P.pdot)[0] = xdot[rb::kP];
   c.out(P.qdot)[0] = xdot[rb::kQ];
   c.out(P.rdot)[0] = xdot[rb::kR];
+  c.out(P.stall_margin)[0] = alpha_stall_rad() - aux.alpha_rad;
+}
+
+double SixDofBlock::alpha_stall_rad() const {
+  return model_.stall.enabled ? model_.stall.stall_alpha_rad : std::numbers::pi / 2;
 }
 
 void SixDofBlock::calc_derivatives(const BlockContext& c, double* xdot) const {
@@ -181,13 +218,17 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::filesystem::path resolve_sad(const Config& params, const LoadContext& load) {
-  const std::filesystem::path name = params.string("sad", "navion.sad");
+// A model file named by `key` (found as find_model_file finds it), or an
+// error at that key saying what was looked for.
+std::filesystem::path model_file_at(const Config& params, const char* key, const std::filesystem::path& name,
+                                    const std::string& what, const LoadContext& load) {
   if (auto found = find_model_file(name, load)) return *found;
-  params.fail("sad",
-              "a SAD file in the aircraft folder (" + load.aircraft_dir.string() +
-                  ") or beside the scenario",
+  params.fail(key, what + " in the aircraft folder (" + load.aircraft_dir.string() + ") or beside the scenario",
               "\"" + name.string() + "\" (no such file)");
+}
+
+std::filesystem::path resolve_sad(const Config& params, const LoadContext& load) {
+  return model_file_at(params, "sad", params.string("sad", "navion.sad"), "a SAD file", load);
 }
 
 double finite_number(const Config& params, const char* key, double fallback, const char* unit) {
@@ -196,25 +237,81 @@ double finite_number(const Config& params, const char* key, double fallback, con
   return v;
 }
 
-std::unique_ptr<Block> make_sixdof(const std::string& name, const Config& params,
-                                   const LoadContext& load) {
-  const SadData sad = load_sad_file(resolve_sad(params, load), params.place("sad"));
-  // thrust_model = "none": no thrust of the 6-DOF's own (a propeller block
-  // feeds force_body_lbf instead); "trim" (default): the SAD law below.
-  const bool no_thrust = params.choice("thrust_model", {"trim", "none"}, "trim") == "none";
-  if (no_thrust)
+// The optional stall table (`stall = FILE`), found as the SAD is.
+StallAero load_stall_table(const Config& params, const LoadContext& load, const SadData& sad) {
+  return load_stall_file(model_file_at(params, "stall", params.string("stall"), "a stall table", load), sad);
+}
+
+// The engine's table: `propeller = FILE` (looked up as the SAD is), else
+// <SAD stem>_propeller.toml beside the SAD when the aircraft folder has one.
+std::optional<std::filesystem::path> find_propeller(const Config& params, const LoadContext& load,
+                                                    const std::filesystem::path& sad_path) {
+  if (params.has("propeller"))
+    return model_file_at(params, "propeller", params.string("propeller"), "a propeller table", load);
+  std::filesystem::path beside = sad_path;
+  beside.replace_filename(sad_path.stem().string() + "_propeller.toml");
+  if (std::filesystem::is_regular_file(beside)) return beside;
+  return std::nullopt;
+}
+
+PropellerParams load_propeller(const std::filesystem::path& path, const Config& params) {
+  const Config table = Config::load_file(path, params.place("propeller"));
+  if (table.has("type") && table.string("type") != "propeller")
+    table.fail("type", "\"propeller\" (a table for the propeller block)", table.describe("type"));
+  for (const char* k : {"source", "note"}) table.mark_used(k);
+  const PropellerParams p = parse_propeller_params(table);
+  table.check_all_used();
+  return p;
+}
+
+// The thrust law: "propeller" (the default when a propeller table is found:
+// power available, fdm/propeller.h), "trim" (the SAD's trim-drag law, the
+// default without one) or "none" (a separate propeller block feeds
+// force_body_lbf).
+SixDofModel thrust_of(const Config& params, const LoadContext& load, const std::filesystem::path& sad_path,
+                      const SadData& sad) {
+  const std::optional<std::filesystem::path> prop_file = find_propeller(params, load, sad_path);
+  const std::string kind =
+      params.choice("thrust_model", {"propeller", "trim", "none"}, prop_file ? "propeller" : "trim");
+  const bool throttle_law = kind == "trim";
+  if (!throttle_law)
     for (const char* k : {"throttle_thrust_lbf", "throttle_trim"})
       if (params.has(k))
-        params.fail(k, "no " + std::string(k) + " with thrust_model = \"none\" (the 6-DOF makes no thrust)",
+        params.fail(k, "no " + std::string(k) + " with thrust_model = \"" + kind + "\" (the SAD's throttle law is off)",
                     params.describe(k));
-  const double thrust = no_thrust ? 0.0 : finite_number(params, "throttle_thrust_lbf", 200.0, "lbf");
-  const double trim = finite_number(params, "throttle_trim", 1.0, "");
-  SixDofModel model = SixDofModel::from_sad(sad, thrust, trim);
-  if (no_thrust) {
+  if (kind == "propeller" && !prop_file)
+    params.fail("thrust_model", "a propeller table for thrust_model = \"propeller\" (propeller = FILE, or " +
+                                    sad_path.stem().string() + "_propeller.toml beside the SAD)",
+                "none found");
+  if (kind != "propeller" && params.has("propeller"))
+    params.fail("propeller", "no propeller table with thrust_model = \"" + kind + "\"", params.describe("propeller"));
+
+  SixDofModel model = SixDofModel::from_sad(sad);
+  if (kind == "none") {
+    model.throttle_thrust_lbf = 0;
     model.thrust_trim_lbf = 0;  // CD1 qbar1 S
     model.sad.ctxu = 0;         // and the SAD's thrust derivatives
     model.sad.cmt1 = model.sad.cmtu = model.sad.cmta_per_rad = 0;
+    return model;
   }
+  if (kind == "propeller") {
+    model.use_propeller = true;
+    model.propeller = load_propeller(*prop_file, params);
+    return model;
+  }
+  // The SAD's own law: full throttle (1) is the trim thrust, idle 200 lbf less.
+  const double thrust = 200.0, trim = 1.0;
+  model.throttle_thrust_lbf = finite_number(params, "throttle_thrust_lbf", thrust, "lbf");
+  model.throttle_trim = finite_number(params, "throttle_trim", trim, "");
+  return model;
+}
+
+std::unique_ptr<Block> make_sixdof(const std::string& name, const Config& params,
+                                   const LoadContext& load) {
+  const std::filesystem::path sad_path = resolve_sad(params, load);
+  const SadData sad = load_sad_file(sad_path, params.place("sad"));
+  SixDofModel model = thrust_of(params, load, sad_path, sad);
+  if (params.has("stall")) model.stall = load_stall_table(params, load, sad);
 
   SixDofInitialCondition ic = SixDofInitialCondition::sad_trim(sad);
   ic.alt_ft = finite_number(params, "alt_ft", sad.alt_ft, "ft");

@@ -13,6 +13,10 @@
 //     density_slugft3    (1, slug/ft^3)  from an atmosphere block
 //     force_body_lbf     (3, lbf, optional)     external force, body axes
 //     moment_body_ftlbf  (3, ft-lbf, optional)  external moment about the cg
+//     wind_ned_fps       (3, ft/s, optional)    air mass velocity, NED (steady
+//                        wind + turbulence u_g v_g w_g); unconnected: still air
+//     gust_rate_body_radps (3, rad/s, optional) the air's rotation p_g q_g r_g
+//                        (turbulence); the aerodynamics see omega - gust rate
 //   State outputs (depend on the state only):
 //     north_ft, east_ft, alt_ft (ft)   position, NED flat earth (alt = -down)
 //     u_fps, v_fps, w_fps (ft/s)       body velocity
@@ -23,6 +27,8 @@
 //     vt_fps (ft/s)                    true airspeed |(u, v, w)| (no wind)
 //     vnorth_fps, veast_fps, vdown_fps (ft/s)  NED velocity
 //     quat (4, "1")                    body-from-NED quaternion, scalar first
+//     alpha_stall_rad (rad)            the stall table's stall angle (CLmax);
+//                                      90 deg without a table (no stall)
 //   Direct outputs (read the inputs):
 //     qbar_psf (psf)                   rho V^2 / 2
 //     nz_g, ny_g (g)                   load factors: -a_z / g0 (1 in level
@@ -33,6 +39,9 @@
 //                                      at the cg reads, gravity excluded
 //     udot_fps2, vdot_fps2, wdot_fps2 (ft/s^2)      body-axis derivatives
 //     pdot_radps2, qdot_radps2, rdot_radps2 (rad/s^2)
+//     stall_margin_rad (rad)           alpha_stall_rad - alpha of the air-relative
+//                                      velocity: < 0 past the stall (stick
+//                                      shaker, HUD stall warning)
 //   States (13): north_ft east_ft down_ft u_fps v_fps w_fps p_radps q_radps
 //     r_radps q0 q1 q2 q3
 //   Params (scenario keys):
@@ -40,12 +49,24 @@
 //                          beside the scenario, then as written (and, when
 //                          the LoadContext names no aircraft folder, in the
 //                          project's aircraft/)
-//     throttle_thrust_lbf (200, tunable), throttle_trim (1, tunable):
-//       thrust = trim drag + throttle_thrust_lbf (throttle - throttle_trim)
-//     thrust_model = "trim" (default: the law above) | "none": no thrust and
-//       no thrust moment at all (CD1 qbar1 S, CTXu, CmT* and the throttle
-//       term are zero; the throttle input is ignored), for a `propeller`
-//       block feeding force_body_lbf; throttle_* keys are then an error.
+//     thrust_model = "propeller" | "trim" | "none"; the default is "propeller"
+//       when the aircraft has a propeller table, else "trim":
+//     propeller = "FILE"   the engine + propeller table (keys of the
+//       `propeller` block: static_thrust_lbf, power_hp, efficiency, with
+//       source and note), looked up as the SAD is; by default
+//       <SAD stem>_propeller.toml beside the SAD (aircraft/navion_propeller.toml).
+//       "propeller": T = throttle min(T0, eta 550 P / V) at the air-relative
+//       speed and the air's density (fdm/propeller.h), tunable
+//       static_thrust_lbf, power_hp, efficiency; idle is no thrust.
+//     "trim": the SAD's own law (the thesis's): thrust = trim drag + CTXu term
+//       + throttle_thrust_lbf (throttle - throttle_trim), both tunable,
+//       defaults 200 lbf and 1 (full throttle is the trim thrust: no climb).
+//     "none": no thrust and no thrust moment at all (CD1 qbar1 S, CTXu, CmT*
+//       and the throttle term are zero; the throttle input is ignored), for a
+//       `propeller` block feeding force_body_lbf; throttle_* keys are then an error.
+//     stall = "FILE"       optional stall table (fdm/stall_aero.h, e.g.
+//       "navion_stall.toml"), looked up as the SAD is; absent: the plain SAD
+//       aerodynamics exactly
 //     initial condition, all optional (defaults: the SAD trim point):
 //       alt_ft (SAD entry 1), north_ft, east_ft (0);
 //       vt_fps (U1), alpha, beta (0)   or   u_fps (U1), v_fps, w_fps (0);
@@ -85,20 +106,24 @@ class SixDofBlock final : public Block {
   void calc_state_outputs(const BlockContext& c) const override;
   void calc_direct_outputs(const BlockContext& c) const override;
   void calc_derivatives(const BlockContext& c, double* xdot) const override;
+  // The stall table's stall angle, or 90 deg without one (the SAD never stalls).
+  double alpha_stall_rad() const;
 
  private:
   SixDofModel model_;
   SixDofInitialCondition ic_;
-  Param throttle_thrust_lbf_, throttle_trim_;
+  Param throttle_thrust_lbf_, throttle_trim_;             // the SAD's throttle law
+  Param static_thrust_lbf_, power_hp_, efficiency_;      // or the engine + propeller
   // Initial condition as declared parameters, in the order of
   // SixDofInitialCondition's fields as named in the constructor.
   std::array<Param, 12> ic_params_{};
   // calc_direct_outputs computes the derivative (13); calc_derivatives hands it over.
   CacheSlot xdot_;
   struct Ports {
-    InputPort elevator, aileron, rudder, throttle, density, force, moment;
+    InputPort elevator, aileron, rudder, throttle, density, force, moment, wind, gust_rate;
     OutputPort north, east, alt, u, v, w, p, q, r, phi, theta, psi, alpha, beta, vt, vn, ve, vd, quat;
-    OutputPort qbar, nz, ny, alphadot, accel, udot, vdot, wdot, pdot, qdot, rdot;
+    OutputPort alpha_stall;
+    OutputPort qbar, nz, ny, alphadot, accel, udot, vdot, wdot, pdot, qdot, rdot, stall_margin;
   } port_{};
 };
 

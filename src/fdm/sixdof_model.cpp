@@ -49,7 +49,8 @@ RigidBodyState sad_trim_state(const SadData& sad) {
 
 void sixdof_derivatives(const SixDofModel& m, const double* xp, const SixDofInputs& in,
                         double* xdotp, SixDofAux* aux) {
-  sixdof_derivatives(m, SixDofThrottleLaw{m.throttle_thrust_lbf, m.throttle_trim}, xp, in, xdotp, aux);
+  sixdof_derivatives(m, SixDofThrottleLaw{m.throttle_thrust_lbf, m.throttle_trim, m.use_propeller, m.propeller},
+                     xp, in, xdotp, aux);
 }
 
 void sixdof_derivatives(const SixDofModel& m, const SixDofThrottleLaw& throttle, const double* xp,
@@ -112,8 +113,11 @@ void sixdof_derivatives(const SixDofModel& m, const SixDofThrottleLaw& throttle,
       qs1c * (s.cmt1 + s.cmtu * uhat + s.cmta_per_rad * alpha);
 
   // ---- thrust ----
-  const double thrust = m.thrust_trim_lbf + s.ctxu * uhat * m.qbar_trim_psf * s.wing_area_ft2 +
-                        throttle.thrust_lbf * (in.throttle - throttle.trim);
+  const double thrust =
+      throttle.use_propeller
+          ? in.throttle * propeller_thrust_lbf(throttle.propeller, 1.0, vt, rho)
+          : m.thrust_trim_lbf + s.ctxu * uhat * m.qbar_trim_psf * s.wing_area_ft2 +
+                throttle.thrust_lbf * (in.throttle - throttle.trim);
 
   // Wind (X_w, Y_w, Z_w) = (-D, Y, -L) to body.
   const Eigen::Vector3d xw(ca * cb, sb, sa * cb), yw(-ca * sb, cb, -sa * sb), zw(-sa, 0.0, ca);

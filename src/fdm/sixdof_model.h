@@ -38,6 +38,15 @@
 //   pressure: the engine does not know the air data). With the defaults 200
 //   lbf and throttle_trim 1: -200 lbf at idle (0), trim thrust at full (1).
 //   The thrust pitching moment is (CmT1 + CmTu u^ + CmTa a) qbar1 S c.
+// Or, with an engine and propeller (SixDofThrottleLaw::use_propeller, the
+// block's thrust_model = "propeller"), the power-available law of
+// fdm/propeller.h at the air-relative speed and the air's density,
+//   T = throttle min(T0, eta 550 P(rho) / V)
+// in place of the whole line above (trim drag, CTXu and throttle terms),
+// so thrust falls with speed at constant power and idle is no thrust; the
+// thrust pitching moment stays as written. Linear in the throttle and not
+// clamped to 0..1 here (the inceptors and trim's limits keep it there), so
+// a trim solver's trial throttles outside 0..1 still move the thrust.
 // Moments: (Cl qbar S b, Cm qbar S c + thrust moment, Cn qbar S b) + external.
 // Rigid body (mass m = W/g0, g0 = 32.174049 ft/s², the same g for gravity):
 //   vdot = F/m + C_bn (0, 0, g0) - omega x v
@@ -57,6 +66,7 @@
 // (CldA > 0), positive rudder yaws the nose left (CndR < 0).
 #include <Eigen/Core>
 
+#include "fdm/propeller.h"
 #include "fdm/rigid_body.h"
 #include "fdm/sad_file.h"
 #include "fdm/stall_aero.h"
@@ -73,6 +83,9 @@ struct SixDofModel {
   double thrust_trim_lbf = 0;   // CD1 qbar1 S
   double throttle_thrust_lbf = 200;
   double throttle_trim = 1;
+  // The engine and propeller instead of the SAD's thrust law (see above).
+  bool use_propeller = false;
+  PropellerParams propeller;
   // The optional stall table (fdm/stall_aero.h): its increments dCL, dCD,
   // dCm add to the static coefficients above and dCl (roll-off) to the
   // rolling moment; disabled (the default) they are all exactly 0.
@@ -117,6 +130,8 @@ struct SixDofAux {
 struct SixDofThrottleLaw {
   double thrust_lbf = 200;  // throttle_thrust_lbf
   double trim = 1;          // throttle_trim
+  bool use_propeller = false;  // then the propeller's law, not the two above
+  PropellerParams propeller;
 };
 
 // xdot (13) = f(x (13), inputs); aux may be null. No allocation, no throw.

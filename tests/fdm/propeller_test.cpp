@@ -173,20 +173,19 @@ SixDof sixdof(const std::string& extra, double throttle = 1.0) {
 
 TEST(SixDofThrustModel, NoneRemovesExactlyTheTrimThrust) {
   const SadData sad = load_sad_file(kSource / "aircraft" / "navion.sad");
-  const SixDof trim = sixdof("");
+  // The SAD's own law, asked for: the aircraft folder's propeller table is the default engine.
+  const SixDof trim = sixdof("thrust_model = \"trim\"\n");
   const SixDof none = sixdof("thrust_model = \"none\"\n");
-  const SixDof explicit_trim = sixdof("thrust_model = \"trim\"\n");
   // At the SAD trim point (throttle 1 = throttle_trim) the default law's thrust is CD1 qbar1 S.
   const double t_trim = sad.cd1 * 0.5 * sad.density_slugft3 * sad.u1_fps * sad.u1_fps * sad.wing_area_ft2;
   const double m = sad.weight_lbf / kG0_fps2;
   const double udot_trim = trim.sim->signal("ac.udot_fps2").data[0];
   EXPECT_NEAR(udot_trim, 0.0, 1e-9);  // trim: thrust = drag
   EXPECT_NEAR(none.sim->signal("ac.udot_fps2").data[0], udot_trim - t_trim / m, 1e-9);
-  EXPECT_EQ(explicit_trim.sim->signal("ac.udot_fps2").data[0], udot_trim);
   // And the throttle does nothing (the default law makes 200 lbf less at idle).
   const SixDof none_idle = sixdof("thrust_model = \"none\"\n", 0.0);
   EXPECT_EQ(none_idle.sim->signal("ac.udot_fps2").data[0], none.sim->signal("ac.udot_fps2").data[0]);
-  const SixDof trim_idle = sixdof("", 0.0);
+  const SixDof trim_idle = sixdof("thrust_model = \"trim\"\n", 0.0);
   EXPECT_NEAR(trim_idle.sim->signal("ac.udot_fps2").data[0], udot_trim - 200 / m, 1e-9);
 }
 

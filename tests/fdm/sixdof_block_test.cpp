@@ -35,10 +35,13 @@ LoadContext load_context() {
   return l;
 }
 
+// The SAD's own thrust law (thrust_model = "trim"), which the pure model
+// these tests compare with flies (the aircraft folder's propeller table
+// would otherwise be the default engine).
 std::unique_ptr<Block> make_sixdof(const std::string& toml, const std::string& name = "ac") {
   const BlockType* t = all_blocks().find("sixdof");
   EXPECT_NE(t, nullptr);
-  const Config cfg = Config::parse(toml, "ac.toml");
+  const Config cfg = Config::parse(toml + "\nthrust_model = \"trim\"\n", "ac.toml");
   auto b = t->make(name, cfg, load_context());
   cfg.check_all_used();
   return b;

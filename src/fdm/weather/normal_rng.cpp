@@ -35,14 +35,36 @@ const ZigguratTable& table() {
   return t;
 }
 
+// Uniform on (0, 1) from 64 random bits.
+double uniform_open(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53; }
+
 // Marsaglia's tail beyond R, by rejection.
-double tail(NormalRngState& r, bool negative) {
+template <class Bits>
+double tail(Bits& bits, bool negative) {
   double x, y;
   do {
-    x = std::log(next_uniform_open(r)) / kTailStart;
-    y = std::log(next_uniform_open(r));
+    x = std::log(uniform_open(bits())) / kTailStart;
+    y = std::log(uniform_open(bits()));
   } while (-2 * y < x * x);
   return negative ? x - kTailStart : kTailStart - x;
+}
+
+// The ziggurat on any source of 64-bit words (bits() returns the next one).
+template <class Bits>
+double ziggurat(Bits& bits) {
+  const ZigguratTable& t = table();
+  for (;;) {
+    const std::uint64_t word = bits();
+    // The top 53 bits give u in [-1, 1), the low 7 the layer (disjoint bits).
+    const double u = 2.0 * (static_cast<double>(word >> 11) * 0x1.0p-53) - 1.0;
+    const auto i = static_cast<std::size_t>(word & 0x7F);
+    if (std::abs(u) < t.ratio[i]) return u * t.x[i];  // inside the layer's rectangle
+    if (i == 0) return tail(bits, u < 0);
+    const double x = u * t.x[i];
+    const double f0 = std::exp(-0.5 * (t.x[i] * t.x[i] - x * x));
+    const double f1 = std::exp(-0.5 * (t.x[i + 1] * t.x[i + 1] - x * x));
+    if (f1 + uniform_open(bits()) * (f0 - f1) < 1.0) return x;  // under the curve in the wedge
+  }
 }
 
 std::uint64_t splitmix64_next(std::uint64_t& x) {
@@ -62,19 +84,13 @@ NormalRngState seed_normal_rng(std::uint64_t seed) {
 }
 
 double next_normal(NormalRngState& r) {
-  const ZigguratTable& t = table();
-  for (;;) {
-    const std::uint64_t bits = next_u64(r);
-    // The top 53 bits give u in [-1, 1), the low 7 the layer (disjoint bits).
-    const double u = 2.0 * (static_cast<double>(bits >> 11) * 0x1.0p-53) - 1.0;
-    const auto i = static_cast<std::size_t>(bits & 0x7F);
-    if (std::abs(u) < t.ratio[i]) return u * t.x[i];  // inside the layer's rectangle
-    if (i == 0) return tail(r, u < 0);
-    const double x = u * t.x[i];
-    const double f0 = std::exp(-0.5 * (t.x[i] * t.x[i] - x * x));
-    const double f1 = std::exp(-0.5 * (t.x[i + 1] * t.x[i + 1] - x * x));
-    if (f1 + next_uniform_open(r) * (f0 - f1) < 1.0) return x;  // under the curve in the wedge
-  }
+  auto bits = [&r] { return next_u64(r); };
+  return ziggurat(bits);
+}
+
+double next_normal(RandomStream& r) {
+  auto bits = [&r] { return r.next_u64(); };
+  return ziggurat(bits);
 }
 
 }  // namespace pheagle::weather

@@ -15,6 +15,8 @@
 // of the Navion's RK4 step; with the ziggurat 75 ns (docs/performance.md).
 #include <cstdint>
 
+#include "sim/random_stream.h"
+
 namespace pheagle::weather {
 
 struct NormalRngState {
@@ -44,5 +46,8 @@ inline double next_uniform_open(NormalRngState& r) {
 
 // Standard normal (mean 0, variance 1). No allocation, no throw.
 double next_normal(NormalRngState& r);
+// The same ziggurat on a context's random stream (sim/random_stream.h), so a
+// block's turbulence draws from the run's own seeded, snapshotted stream.
+double next_normal(RandomStream& r);
 
 }  // namespace pheagle::weather

@@ -82,15 +82,38 @@ DiscreteGustChain discretize(const ContinuousChain& c, double dt_s) {
 }
 
 // x <- Phi x + S n; returns nothing, the caller reads its outputs.
-void advance(const DiscreteGustChain& c, std::array<double, 4>& x, NormalRngState& rng) {
+template <class Rng>
+void advance(const DiscreteGustChain& c, double* x, Rng& rng) {
   Eigen::Vector4d normals = Eigen::Vector4d::Zero();
   for (int i = 0; i < c.states; ++i) normals[i] = next_normal(rng);
-  Eigen::Map<Eigen::Vector4d> state(x.data());
+  Eigen::Map<Eigen::Vector4d> state(x);
   state = c.phi * state + c.noise * normals;
 }
 
-double output(const Eigen::RowVector4d& c, const std::array<double, 4>& x) {
-  return c.dot(Eigen::Map<const Eigen::RowVector4d>(x.data()));
+double output(const Eigen::RowVector4d& c, const double* x) {
+  return c.dot(Eigen::Map<const Eigen::RowVector4d>(x));
+}
+
+GustSample outputs_of(const TurbulenceModel& m, const double* xu, const double* xp, const double* xvr,
+                      const double* xwq) {
+  GustSample g;
+  g.u_fps = output(m.u.c_gust, xu);
+  g.p_radps = output(m.p.c_gust, xp);
+  g.v_fps = output(m.vr.c_gust, xvr);
+  g.r_radps = output(m.vr.c_rate, xvr);
+  g.w_fps = output(m.wq.c_gust, xwq);
+  g.q_radps = output(m.wq.c_rate, xwq);
+  return g;
+}
+
+// One step of the four chains on states (xu, xp, xvr, xwq), 4 numbers each.
+template <class Rng>
+GustSample step_chains(const TurbulenceModel& m, double* xu, double* xp, double* xvr, double* xwq, Rng& rng) {
+  advance(m.u, xu, rng);
+  advance(m.p, xp, rng);
+  advance(m.vr, xvr, rng);
+  advance(m.wq, xwq, rng);
+  return outputs_of(m, xu, xp, xvr, xwq);
 }
 
 }  // namespace
@@ -114,18 +137,15 @@ TurbulenceState make_turbulence_state(std::uint64_t seed) {
 }
 
 GustSample turbulence_step(const TurbulenceModel& m, TurbulenceState& s) {
-  advance(m.u, s.xu, s.rng);
-  advance(m.p, s.xp, s.rng);
-  advance(m.vr, s.xvr, s.rng);
-  advance(m.wq, s.xwq, s.rng);
-  GustSample g;
-  g.u_fps = output(m.u.c_gust, s.xu);
-  g.p_radps = output(m.p.c_gust, s.xp);
-  g.v_fps = output(m.vr.c_gust, s.xvr);
-  g.r_radps = output(m.vr.c_rate, s.xvr);
-  g.w_fps = output(m.wq.c_gust, s.xwq);
-  g.q_radps = output(m.wq.c_rate, s.xwq);
-  return g;
+  return step_chains(m, s.xu.data(), s.xp.data(), s.xvr.data(), s.xwq.data(), s.rng);
+}
+
+GustSample turbulence_output(const TurbulenceModel& m, const double* x) {
+  return outputs_of(m, x, x + 4, x + 8, x + 12);
+}
+
+GustSample turbulence_step(const TurbulenceModel& m, double* filter_states, RandomStream& rng) {
+  return step_chains(m, filter_states, filter_states + 4, filter_states + 8, filter_states + 12, rng);
 }
 
 }  // namespace pheagle::weather

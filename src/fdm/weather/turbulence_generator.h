@@ -61,4 +61,12 @@ TurbulenceState make_turbulence_state(std::uint64_t seed);
 // Advances one step and returns the gusts at the new time.
 GustSample turbulence_step(const TurbulenceModel& model, TurbulenceState& state);
 
+// The same with the filter states as kTurbulenceFilterStates numbers (the
+// u, p, v-r and w-q chains, 4 each, in that order: a block's discrete
+// states) and the noise from a context's stream.
+inline constexpr int kTurbulenceFilterStates = 16;
+GustSample turbulence_step(const TurbulenceModel& model, double* filter_states, RandomStream& rng);
+// The gusts of such filter states, without stepping.
+GustSample turbulence_output(const TurbulenceModel& model, const double* filter_states);
+
 }  // namespace pheagle::weather

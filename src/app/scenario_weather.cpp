@@ -1,0 +1,83 @@
+#include "app/scenario_weather.h"
+
+#include <algorithm>
+#include <array>
+#include <string>
+
+#include <fmt/format.h>
+
+namespace pheagle {
+
+namespace {
+
+constexpr std::array kWeatherKeys{"turbulence", "turbulence_model", "wind_fps", "wind_from_deg", "wind_shear"};
+
+std::unique_ptr<Block> make(const BlockRegistry& registry, const char* type, const std::string& name,
+                            const std::string& toml, const std::string& origin, const LoadContext& load) {
+  const BlockType* bt = registry.find(type);
+  PHEAGLE_ASSERT(bt != nullptr);
+  const Config cfg = Config::parse(toml, origin);
+  std::unique_ptr<Block> b = bt->make(name, cfg, load);
+  cfg.check_all_used();
+  return b;
+}
+
+}  // namespace
+
+bool atmosphere_has_air_keys(const Config& atmosphere) {
+  bool air = false;
+  for (const std::string& k : atmosphere.keys()) {
+    bool weather = false;
+    for (const char* w : kWeatherKeys) weather = weather || k == w;
+    if (weather)
+      atmosphere.mark_used(k);
+    else
+      air = true;
+  }
+  return air;
+}
+
+void add_scenario_weather(DiagramBuilder& builder, const Config& atm, const WeatherFlightCondition& flight,
+                          const BlockRegistry& registry, const LoadContext& load) {
+  const std::string severity = atm.choice("turbulence", {"none", "light", "moderate", "severe"}, "none");
+  const std::string form = atm.choice("turbulence_model", {"dryden", "von_karman"}, "dryden");
+  const double wind_fps = atm.number("wind_fps", 0.0, "ft/s");
+  if (!(wind_fps >= 0 && wind_fps <= 500)) atm.fail("wind_fps", "a wind speed from 0 to 500 ft/s", atm.describe("wind_fps"));
+  const double from_deg = atm.number("wind_from_deg", 0.0, "deg");
+  if (!(from_deg >= -360 && from_deg <= 360))
+    atm.fail("wind_from_deg", "a direction from -360 to 360 deg", atm.describe("wind_from_deg"));
+  const bool shear = atm.boolean("wind_shear", true);
+  const bool turbulent = severity != "none";
+  const bool windy = atm.has("wind_fps");
+  const std::string origin = atm.place().str() + " (weather)";
+  if (turbulent) {
+    builder.add(make(registry, "turbulence", "turbulence",
+                     fmt::format("form = \"{}\"\nseverity = \"{}\"\nalt_ft = {:.17g}\nairspeed_fps = {:.17g}\n"
+                                 "span_ft = {:.17g}\n",
+                                 form, severity, std::max(0.0, flight.alt_ft), std::max(10.0, flight.airspeed_fps),
+                                 flight.span_ft),
+                     origin, load),
+                atm.place("turbulence"));
+    builder.connect("turbulence", "quat", "aircraft.quat");
+    builder.connect("aircraft", "gust_rate_body_radps", "turbulence.gust_rate_body_radps");
+  }
+  if (windy) {
+    builder.add(make(registry, "steady_wind", "wind",
+                     fmt::format("speed_fps = {:.17g}\nfrom_deg = {:.17g}\nshear = {}\n", wind_fps, from_deg,
+                                 shear ? "true" : "false"),
+                     origin, load),
+                atm.place("wind_fps"));
+    builder.connect("wind", "alt_ft", "aircraft.alt_ft");
+  }
+  if (turbulent && windy) {
+    builder.add(make(registry, "sum", "weather_wind", "signs = \"++\"\nsize = 3\nunit = \"ft/s\"\n", origin, load),
+                atm.place());
+    builder.connect("weather_wind", "u1", "wind.wind_ned_fps");
+    builder.connect("weather_wind", "u2", "turbulence.wind_ned_fps");
+    builder.connect("aircraft", "wind_ned_fps", "weather_wind.y");
+  } else if (turbulent || windy) {
+    builder.connect("aircraft", "wind_ned_fps", turbulent ? "turbulence.wind_ned_fps" : "wind.wind_ned_fps");
+  }
+}
+
+}  // namespace pheagle
