@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -61,13 +62,32 @@ Config default_atmosphere(const Config& aircraft, const LoadContext& load, const
                        origin + " (the SAD's atmosphere)");
 }
 
-// Where the 6-DOF starts: the flight condition its turbulence is built for.
-WeatherFlightCondition weather_flight_condition(const DiagramBuilder& builder) {
+const SixDofBlock& aircraft_block(const DiagramBuilder& builder) {
   const auto* ac = dynamic_cast<const SixDofBlock*>(builder.find_block("aircraft"));
   PHEAGLE_ASSERT(ac != nullptr);
-  const SixDofInitialCondition& ic = ac->initial_condition();
+  return *ac;
+}
+
+// Where the 6-DOF starts: the flight condition its turbulence is built for.
+WeatherFlightCondition weather_flight_condition(const DiagramBuilder& builder) {
+  const SixDofBlock& ac = aircraft_block(builder);
+  const SixDofInitialCondition& ic = ac.initial_condition();
   return {ic.alt_ft, std::sqrt(ic.u_fps * ic.u_fps + ic.v_fps * ic.v_fps + ic.w_fps * ic.w_fps),
-          ac->model().sad.span_ft};
+          ac.model().sad.span_ft};
+}
+
+// A control the scenario neither drives nor trims is held where the SAD's
+// trim point holds it: the surfaces at 0 and the throttle whose thrust is
+// the SAD's trim drag (1 with the SAD's own law, whose full throttle is the
+// trim thrust; with the propeller, that drag over its full-throttle thrust
+// at U1: 0.65 for the Navion), so an untrimmed scenario starts in the SAD's
+// equilibrium whatever its engine.
+double held_control_value(const DiagramBuilder& builder, const ControlChannel& c) {
+  if (std::string_view(c.name) != "throttle") return c.trim;
+  const SixDofModel& m = aircraft_block(builder).model();
+  if (!m.use_propeller) return c.trim;
+  const double full = propeller_thrust_lbf(m.propeller, 1.0, m.sad.u1_fps, m.sad.density_slugft3);
+  return full > 0 ? m.thrust_trim_lbf / full : c.trim;
 }
 
 Config constant_source_table(double value) {
@@ -322,7 +342,7 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   if (has_aircraft) {
     for (const auto& c : kControls) {
       if (!inputs.has(c.name)) {
-        Config t = constant_source_table(s.trim ? trim_control_value(*s.trim, c.name) : c.trim);
+        Config t = constant_source_table(s.trim ? trim_control_value(*s.trim, c.name) : held_control_value(builder, c));
         builder.add(make_input_source(c.name, t, load, c.unit), root.place("inputs"));
       }
       builder.connect("aircraft", c.input, std::string(c.name) + ".y");

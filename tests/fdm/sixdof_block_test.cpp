@@ -130,7 +130,8 @@ TEST(SixDofBlock, Topology) {
   const In ins[] = {{"elevator_rad", 1, "rad", false},       {"aileron_rad", 1, "rad", false},
                     {"rudder_rad", 1, "rad", false},         {"throttle", 1, "1", false},
                     {"density_slugft3", 1, "slug/ft^3", false}, {"force_body_lbf", 3, "lbf", true},
-                    {"moment_body_ftlbf", 3, "ft-lbf", true}};
+                    {"moment_body_ftlbf", 3, "ft-lbf", true}, {"wind_ned_fps", 3, "ft/s", true},
+                    {"gust_rate_body_radps", 3, "rad/s", true}};
   ASSERT_EQ(b->inputs().size(), std::size(ins));
   for (size_t i = 0; i < std::size(ins); ++i) {
     SCOPED_TRACE(ins[i].name);
@@ -152,14 +153,14 @@ TEST(SixDofBlock, Topology) {
       {"phi_rad", 1, "rad"},     {"theta_rad", 1, "rad"},    {"psi_rad", 1, "rad"},
       {"alpha_rad", 1, "rad"},   {"beta_rad", 1, "rad"},     {"vt_fps", 1, "ft/s"},
       {"vnorth_fps", 1, "ft/s"}, {"veast_fps", 1, "ft/s"},   {"vdown_fps", 1, "ft/s"},
-      {"quat", 4, "1"}};
+      {"quat", 4, "1"},          {"alpha_stall_rad", 1, "rad"}};
   const Out direct_outs[] = {
       {"qbar_psf", 1, "psf"},        {"nz_g", 1, "g"},
       {"ny_g", 1, "g"},              {"alphadot_radps", 1, "rad/s"},
       {"accel_body_fps2", 3, "ft/s^2"}, {"udot_fps2", 1, "ft/s^2"},
       {"vdot_fps2", 1, "ft/s^2"},    {"wdot_fps2", 1, "ft/s^2"},
       {"pdot_radps2", 1, "rad/s^2"}, {"qdot_radps2", 1, "rad/s^2"},
-      {"rdot_radps2", 1, "rad/s^2"}};
+      {"rdot_radps2", 1, "rad/s^2"}, {"stall_margin_rad", 1, "rad"}};
   ASSERT_EQ(b->outputs().size(), std::size(state_outs) + std::size(direct_outs));
   auto check = [&](const Out& o, bool direct) {
     SCOPED_TRACE(o.name);

@@ -5,6 +5,7 @@
 // full throttle at the published rate and descends at idle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -15,6 +16,7 @@
 #include "fdm/sixdof_block.h"
 #include "fdm/trim.h"
 #include "sim/config.h"
+#include "sim/simulation.h"
 
 namespace pheagle {
 namespace {
@@ -74,6 +76,27 @@ TEST(ShippedScenariosTrim, ABareSadTrimsAtItsOwnTrimPointNearCruisePower) {
   // full throttle: 0.65 (tests/fdm/navion_power_test.cpp derives it by hand).
   EXPECT_NEAR(std::hypot(sc.trim->state[rb::kU], sc.trim->state[rb::kW]), 175.215, 1e-6);
   EXPECT_NEAR(sc.trim->inputs.throttle, 0.65, 0.01);
+}
+
+// Untrimmed, a scenario holds the throttle where the SAD's trim point
+// needs it (thrust = CD1 qbar1 S from the propeller: 0.65), so the SAD's
+// straight and level stays straight and level (the small residue is the
+// SAD's CL1 rounded to 0.41, as with the SAD's own thrust law).
+TEST(ShippedScenariosTrim, UntrimmedTheThrottleHoldsTheSadTrimPoint) {
+  const Scenario sc = load_scenario(kSource / "scenarios" / "navion_straight_and_level.toml");
+  ASSERT_FALSE(sc.trim.has_value());
+  Simulation sim(sc.diagram, sc.solver);
+  sim.initialize();
+  EXPECT_NEAR(sim.signal("throttle.y").data[0], 0.65, 0.01);
+  EXPECT_NEAR(sim.signal("aircraft.udot_fps2").data[0], 0.0, 1e-3);
+  double max_dalt = 0, max_dv = 0;
+  while (sim.time_s() < 30.0 - 1e-9) {
+    sim.step();
+    max_dalt = std::max(max_dalt, std::abs(sim.signal("aircraft.alt_ft").data[0] - 2.153));
+    max_dv = std::max(max_dv, std::abs(sim.signal("aircraft.vt_fps").data[0] - 175.215));
+  }
+  EXPECT_LT(max_dalt, 2.0);
+  EXPECT_LT(max_dv, 0.35);
 }
 
 // The flight-path angle at which the trimmed throttle is `throttle`
