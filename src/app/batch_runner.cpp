@@ -96,6 +96,7 @@ RunResult fly_run(const BatchStudy& study, const RunInputs& in, const std::files
     }
     RunOptions options;
     options.duration_s = sc.duration_s;
+    options.stop_on_crash = sc.stop_below_ground;
     const RunReport report = run_simulation(sim, observers, options, stop);
     r.values = stats.values();
     if (report.stopped_by_signal) {
@@ -104,6 +105,11 @@ RunResult fly_run(const BatchStudy& study, const RunInputs& in, const std::files
       r.status = RunResult::Status::frozen;
       const std::string& why = report.frozen_reason;  // "state 'x'" or "a non-finite derivative"
       r.message = "froze at t = " + format_number(sim.time_s()) + " s: " + why + (why.starts_with("state") ? " went non-finite" : "");
+    } else if (report.stopped_by_crash) {
+      r.status = RunResult::Status::crashed;
+      r.message = report.crash_reason;
+    } else if (!report.crash_reason.empty()) {
+      r.message = "flew on after: " + report.crash_reason;  // stop_below_ground = false
     }
   } catch (const std::exception& e) {  // InputError above all: a draw the scenario rejects
     r.status = RunResult::Status::error;
@@ -167,9 +173,10 @@ BatchReport run_batch(const BatchStudy& study, const std::filesystem::path& tabl
         return;
       }
       rows.emplace(in.index, line);
-      ++(r.status == RunResult::Status::ok       ? report.ok
-         : r.status == RunResult::Status::frozen ? report.frozen
-                                                 : report.errors);
+      ++(r.status == RunResult::Status::ok        ? report.ok
+         : r.status == RunResult::Status::frozen  ? report.frozen
+         : r.status == RunResult::Status::crashed ? report.crashed
+                                                  : report.errors);
       flown.fetch_add(1);
     }
   };

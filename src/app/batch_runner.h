@@ -25,7 +25,7 @@ struct BatchReport {
   long runs = 0;          // of this shard
   long already_done = 0;  // found in the table at start
   long flown = 0;         // this time
-  long ok = 0, frozen = 0, errors = 0;  // of the whole table
+  long ok = 0, frozen = 0, crashed = 0, errors = 0;  // of the whole table
   bool complete = false;  // every run of the shard is in the table (it is then sorted)
   int stopped_by_signal = 0;
   double wall_s = 0;

@@ -58,6 +58,7 @@ const char* to_string(RunResult::Status s) {
   switch (s) {
     case RunResult::Status::ok: return "ok";
     case RunResult::Status::frozen: return "frozen";
+    case RunResult::Status::crashed: return "crashed";
     case RunResult::Status::error: return "error";
     case RunResult::Status::stopped: return "stopped";
   }

@@ -22,11 +22,13 @@
 namespace pheagle {
 
 struct RunResult {
-  enum class Status { ok, frozen, error, stopped };
+  // crashed: a crash flag stopped the run (a gear crash, below the ground;
+  // sim/crash_watch.h); its values are those up to that step.
+  enum class Status { ok, frozen, crashed, error, stopped };
   long index = 0;
   Status status = Status::ok;
   std::vector<double> values;  // one per study output (empty for an error)
-  std::string message;         // why a run froze or failed
+  std::string message;         // why a run froze, crashed or failed
 };
 
 const char* to_string(RunResult::Status s);

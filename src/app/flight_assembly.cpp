@@ -20,6 +20,7 @@ void assemble_flight(AssembledFlight& f, const std::string& file, const std::vec
   f.sim = std::make_unique<Simulation>(sc.diagram, sc.solver);
   f.sim->initialize();
   f.session = std::make_unique<FlightSession>(*f.sim, sc.vehicle, o.commands);
+  f.session->set_stop_on_crash(sc.stop_below_ground);
   if (o.record && sc.record.enabled && !sc.record.columns.empty()) {
     f.recorder = std::make_unique<SwitchableRecorder>(f.out / sc.record.file, recorded_signals(f.sim->diagram(), sc.record),
                                                       record_every_steps(sc.record, sc.dt_s, file), o.keep_existing_files,

@@ -17,11 +17,10 @@
 namespace pheagle {
 
 FlightSession::FlightSession(Simulation& sim, std::string vehicle, CommandQueue* commands)
-    : sim_(sim), vehicle_(std::move(vehicle)), initial_(sim.save()), commands_(commands ? *commands : own_commands_) {
+    : sim_(sim), vehicle_(std::move(vehicle)), initial_(sim.save()), commands_(commands ? *commands : own_commands_),
+      crash_(sim) {
   for (const SignalSlot& s : sim_.diagram().outputs_meaning(OutputMeaning::input_sample_time_s))
     stick_times_.push_back(sim_.ref(s).data);
-  for (const SignalSlot& s : sim_.diagram().outputs_meaning(OutputMeaning::crashed_flag))
-    crash_flags_.push_back(sim_.ref(s).data);
   for (auto& s : slots_) s = sim_.save();  // laid out once: restore never allocates
   stats_.sim_time_s = sim_.time_s();
 }
@@ -207,17 +206,18 @@ bool FlightSession::tick() {
   return !stats_.frozen;
 }
 
-// A crash pauses the flight once, when a crashed_flag output first rises.
+// A crash pauses the flight once, when a crashed_flag output first rises,
+// and says what crashed where (sim/crash_watch.h).
 void FlightSession::check_crash() {
-  bool crashed = false;
-  for (const double* f : crash_flags_) crashed |= *f != 0;
-  if (crashed && !stats_.crashed) {
-    stats_.paused = true;
-    const char* what = "CRASHED: paused; reset (R) or restore a snapshot";
-    std::snprintf(stats_.message.data(), stats_.message.size(), "%s", what);
-    spdlog::warn("{} (t = {:.2f} s)", what, sim_.time_s());
+  if (crash_.rose()) {
+    const std::string what = crash_.describe(sim_);
+    if (stop_on_crash_) stats_.paused = true;
+    const std::string message = (stop_on_crash_ ? "CRASHED: " : "") + what +
+                                (stop_on_crash_ ? ": paused; reset (R) or restore a snapshot" : ": flying on (stop_below_ground = false)");
+    std::snprintf(stats_.message.data(), stats_.message.size(), "%s", message.c_str());
+    spdlog::warn("{}", message);
   }
-  stats_.crashed = crashed;
+  stats_.crashed = crash_.crashed();
 }
 
 void FlightSession::record_timing(double step_us, double lateness_us) {
@@ -260,7 +260,7 @@ FlightStats FlightSession::run(const FlightRunOptions& o, const std::atomic<int>
     const std::int64_t t0 = monotonic_ns();
     const bool ok = tick();
     const std::int64_t t1 = monotonic_ns();
-    if (!ok) break;
+    if (!ok || (o.end_on_crash && stats_.crashed && stop_on_crash_)) break;
     double lateness_us = 0;
     if (pacer) {
       const PaceResult p = pacer->wait(stats_.time_scale);

@@ -14,8 +14,12 @@
 // does not catch up.
 //
 // A crash (any block's `crashed_flag` output going to 1, e.g. the gear's
-// when a contact point is driven through the ground) pauses the flight and
-// says so: the instructor resets or restores a snapshot, as in a cab.
+// when a contact point is driven through the ground, or the ground watch's
+// when a vehicle without gear goes below the ground; sim/crash_watch.h)
+// pauses the flight and says what happened in stats().message: the
+// instructor resets or restores a snapshot, as in a cab. A headless flight
+// (FlightRunOptions::end_on_crash) ends there instead; a scenario with
+// [sim] stop_below_ground = false flies on (set_stop_on_crash(false)).
 //
 // A time-scale change takes effect from the next deadline. Reset restores the
 // state saved at construction (the trimmed start); parameters changed live
@@ -36,6 +40,7 @@
 
 #include "io/inceptor_channel.h"
 #include "sim/command_queue.h"
+#include "sim/crash_watch.h"
 #include "sim/executive.h"
 #include "sim/lateness_histogram.h"
 #include "sim/recording_control.h"
@@ -79,6 +84,7 @@ struct FlightRunOptions {
   bool realtime = true;
   double duration_s = 0;  // 0 = until stopped (window closed, Ctrl-C, kStop)
   bool try_fifo = true;
+  bool end_on_crash = false;  // a crash ends run() (headless: nobody is there to reset)
 };
 
 class FlightSession {
@@ -117,6 +123,8 @@ class FlightSession {
   double time_scale() const { return stats_.time_scale; }
   bool stop_requested() const { return stop_requested_; }
   Simulation& simulation() { return sim_; }
+  // false: a crash is told (message, log) but the flight flies on.
+  void set_stop_on_crash(bool stop) { stop_on_crash_ = stop; }
 
  private:
   void apply(const Command& c);
@@ -151,7 +159,8 @@ class FlightSession {
   FlightStats stats_;
   bool stop_requested_ = false;
   std::vector<const double*> stick_times_;  // outputs meaning input_sample_time_s
-  std::vector<const double*> crash_flags_;  // outputs meaning crashed_flag
+  CrashWatch crash_;  // outputs meaning crashed_flag
+  bool stop_on_crash_ = true;
   double last_stick_time_s_ = 0;
   LatenessHistogram lateness_;
   double step_us_sum_ = 0;

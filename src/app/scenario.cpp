@@ -59,6 +59,36 @@ Config default_atmosphere(const Config& aircraft, const LoadContext& load, const
                        origin + " (the SAD's atmosphere)");
 }
 
+// [atmosphere] sad_air_at_ft = 4000: the SAD's air carried up (or down) to
+// that altitude. The atmosphere is the SAD's own (above) evaluated at
+// alt_ft - alt_offset_ft, offset = sad_air_at_ft - the SAD altitude, so a
+// class watches the SAD's dynamics a few thousand feet up: the density at
+// 4000 ft + dh is the SAD run's density at 2.153 ft + dh, exactly, and the
+// alpha, q, theta histories are those of the SAD altitude.
+Config sad_air_carried_up(const Config& aircraft, const Config& atmosphere, const LoadContext& load) {
+  for (const auto& k : atmosphere.keys())
+    if (k != "sad_air_at_ft")
+      atmosphere.fail(k, "sad_air_at_ft alone (it sets the whole atmosphere: the SAD's)", "'" + k + "' beside it");
+  const double at_ft = atmosphere.number("sad_air_at_ft", "ft");
+  const SadData sad = load_sad_file(resolve_sad(aircraft, load), aircraft.place("sad"));
+  const double offset_ft = at_ft - sad.alt_ft;
+  if (!(std::abs(offset_ft) <= 60000))
+    atmosphere.fail("sad_air_at_ft", "an altitude within 60000 ft of the SAD's", atmosphere.describe("sad_air_at_ft"));
+  atmosphere.check_all_used();
+  return Config::parse(fmt::format("match_density_slugft3 = {:.17g}\nmatch_alt_ft = {:.17g}\nalt_offset_ft = {:.17g}\n",
+                                   sad.density_slugft3, sad.alt_ft, offset_ft),
+                       atmosphere.place("sad_air_at_ft").str() + " (the SAD's atmosphere at sad_air_at_ft)");
+}
+
+// Every [aircraft] 6-DOF is watched against the ground (fdm/below_ground.h):
+// with no gear nothing else stops it flying through the earth, and with gear
+// a c.g. below the ground is a crash too.
+void add_ground_watch(DiagramBuilder& builder, const BlockRegistry& registry, const LoadContext& load) {
+  const Config none = Config::parse("", "<ground watch>");
+  builder.add(registry.find("below_ground")->make("ground_watch", none, load), SourcePlace{});
+  builder.connect("ground_watch", "alt_ft", "aircraft.alt_ft");
+}
+
 Config constant_source_table(double value) {
   return Config::parse(fmt::format("type = \"constant\"\nvalue = {:.17g}\n", value), "<default input>");
 }
@@ -252,6 +282,7 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   }
   s.solver = *parse_solver_kind(sim.choice("solver", {"euler", "ab2", "rk4"}, "rk4"));
   s.realtime = sim.boolean("realtime", false);
+  s.stop_below_ground = sim.boolean("stop_below_ground", true);
   // The block the views, the HUD and reposition follow.
   const std::string vehicle = sim.string("vehicle", "");
   s.time_scale = sim.number("time_scale", 1.0);
@@ -274,7 +305,9 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     params.merge_from(root.table("initial"));
     params.mark_used("model");
     const Config atmosphere = root.table("atmosphere");
-    const Config air = atmosphere.keys().empty() ? default_atmosphere(aircraft, load, origin) : atmosphere;
+    const Config air = atmosphere.keys().empty()          ? default_atmosphere(aircraft, load, origin)
+                       : atmosphere.has("sad_air_at_ft") ? sad_air_carried_up(aircraft, atmosphere, load)
+                                                         : atmosphere;
     if (root.has("trim")) {  // [trim]: start from a trim point (fdm/trim_scenario.h)
       check_initial_with_trim(root.table("initial"), root.table("trim"));
       s.trim = trim_scenario_aircraft(root.table("trim"), params, air, registry, load);
@@ -284,6 +317,7 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     add_block_from_table(builder, "atmosphere", air, registry, load, "atmosphere");
     builder.connect("atmosphere", "alt_ft", "aircraft.alt_ft");
     builder.connect("aircraft", "density_slugft3", "atmosphere.density_slugft3");
+    add_ground_watch(builder, registry, load);
   }
 
   if (!has_aircraft && root.has("trim"))

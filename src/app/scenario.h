@@ -65,6 +65,10 @@ struct Scenario {
   SolverKind solver = SolverKind::rk4;
   bool realtime = false;
   double time_scale = 1;
+  // [sim] stop_below_ground: a crash or a vehicle below the ground ends the
+  // run (exit 5); false flies on with a warning (validation runs that
+  // compare with references flown from the SAD's own altitude).
+  bool stop_below_ground = true;
   RecordSettings record;
   DisplaySettings display;
   Config config;  // the whole file after --set overrides (written beside results)

@@ -14,7 +14,8 @@ namespace {
 std::string num(double v) { return fmt::format("{:.17g}", v); }
 }  // namespace
 
-TrimRequest read_trim_request(const Config& t, const SixDofModel& model, const Us76Atmosphere& atmosphere) {
+TrimRequest read_trim_request(const Config& t, const SixDofModel& model, const Us76Atmosphere& atmosphere,
+                              double air_alt_offset_ft) {
   TrimRequest rq;
   rq.where = t.place();
   if (t.has("vt_fps") && t.has("speed"))
@@ -32,7 +33,7 @@ TrimRequest read_trim_request(const Config& t, const SixDofModel& model, const U
     t.fail("turn_rate", "either bank or turn_rate for a steady turn", "both");
   if (t.has("bank")) rq.bank_rad = t.number("bank", "rad");
   if (t.has("turn_rate")) rq.turn_rate_radps = t.number("turn_rate", "rad/s");
-  rq.density_slugft3 = density_at_slugft3(atmosphere, rq.alt_ft);
+  rq.density_slugft3 = density_at_slugft3(atmosphere, rq.alt_ft - air_alt_offset_ft);
   return rq;
 }
 
@@ -67,7 +68,7 @@ TrimResult trim_scenario_aircraft(const Config& trim, const Config& aircraft_par
   const auto* a = dynamic_cast<const SixDofBlock*>(aircraft.get());
   const auto* m = dynamic_cast<const AtmosphereBlock*>(air.get());
   PHEAGLE_ASSERT(a && m);
-  const TrimRequest rq = read_trim_request(trim, a->model(), m->model());
+  const TrimRequest rq = read_trim_request(trim, a->model(), m->model(), m->alt_offset_ft());
   const TrimOptions opt = read_trim_options(trim);
   trim.check_all_used();
   return trim_sixdof(a->model(), rq, opt);

@@ -26,7 +26,9 @@ namespace pheagle {
 
 // The request of a [trim] table for `model` (defaults above); density from
 // `atmosphere` at the trim altitude. Reads every key it accepts.
-TrimRequest read_trim_request(const Config& trim, const SixDofModel& model, const Us76Atmosphere& atmosphere);
+// air_alt_offset_ft: the atmosphere block's alt_offset_ft (its air is that of alt_ft - offset).
+TrimRequest read_trim_request(const Config& trim, const SixDofModel& model, const Us76Atmosphere& atmosphere,
+                              double air_alt_offset_ft = 0);
 TrimOptions read_trim_options(const Config& trim);
 
 // Trims the aircraft of a scenario: builds the 6-DOF and the atmosphere from

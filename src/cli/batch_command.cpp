@@ -43,9 +43,9 @@ int run_study(const BatchArgs& a) {
   install_stop_handlers();
   const BatchReport r = run_batch(study, table, o, stop_flag());
   if (!a.quiet) {
-    spdlog::info("{}: {} runs{}, {} already in the table, {} flown now ({} ok, {} frozen, {} errors) in {:.1f} s on {} threads",
+    spdlog::info("{}: {} runs{}, {} already in the table, {} flown now ({} ok, {} frozen, {} crashed, {} errors) in {:.1f} s on {} threads",
                  table.string(), r.runs, n > 1 ? fmt::format(" (shard {}/{} of {})", k, n, study.runs) : "",
-                 r.already_done, r.flown, r.ok, r.frozen, r.errors, r.wall_s, o.jobs);
+                 r.already_done, r.flown, r.ok, r.frozen, r.crashed, r.errors, r.wall_s, o.jobs);
     if (!r.complete) spdlog::warn("the table is not complete: run the same command again to resume");
   }
   if (r.stopped_by_signal) return 128 + r.stopped_by_signal;

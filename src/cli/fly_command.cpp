@@ -96,7 +96,7 @@ int fly_in_window(const FlyArgs& a, const std::string& file) {
                r.flights, r.frames, r.latency.mean_ms, r.latency.p99_ms, r.latency.max_ms, r.latency.samples, r.screenshots,
                r.screenshots ? " in " + r.screenshot_dir.string() : "");
   for (const auto& f : r.recordings) spdlog::info("recorded {}", f);
-  return flight_exit_code(false, r.frozen, stop_flag().load());
+  return flight_exit_code(false, r.frozen, false, stop_flag().load());  // a crash paused the window's flight
 }
 #endif
 
@@ -161,6 +161,7 @@ int fly(const FlyArgs& a) {
   FlightRunOptions ro;
   ro.duration_s = duration;
   ro.realtime = a.realtime;
+  ro.end_on_crash = true;  // off-screen, nobody is there to reset
   spdlog::info("{}: {} s off-screen{}", sc.title, duration, a.realtime ? ", real time" : " (batch; --realtime paces it)");
   const FlightStats r = session.run(ro, stop_flag());
   polling = false;
@@ -174,8 +175,10 @@ int fly(const FlyArgs& a) {
   if (recorder) spdlog::info("recorded {} rows to {}", recorder->rows(), std::string(recorder->file()));
   const bool recording_failed = recorder && !recorder->error().empty();
   if (recording_failed) spdlog::error("the recording failed: {}", recorder->error());
-  // Like `run`: a flight a signal ended says so in its status.
-  return flight_exit_code(recording_failed, r.frozen, stop_flag().load());
+  // Like `run`: a flight a crash or a signal ended says so in its status.
+  const bool crashed = r.crashed && sc.stop_below_ground;
+  if (crashed) spdlog::error("{}", r.message.data());
+  return flight_exit_code(recording_failed, r.frozen, crashed, stop_flag().load());
 }
 
 }  // namespace

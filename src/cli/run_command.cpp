@@ -127,6 +127,7 @@ int run_scenario(const RunArgs& a) {
   opt.duration_s = sc.duration_s;
   opt.realtime = a.realtime || sc.realtime;
   opt.time_scale = sc.time_scale;
+  opt.stop_on_crash = sc.stop_below_ground;
   opt.progress = !a.quiet && isatty(STDOUT_FILENO) && !opt.realtime;
   if (!a.quiet) spdlog::info("{}: {} s at dt {} s ({}){}", sc.title, sc.duration_s, sc.dt_s, to_string(sc.solver), opt.realtime ? ", real time" : "");
   const RunReport r = run_simulation(sim, observers, opt, stop_flag());
@@ -149,7 +150,10 @@ int run_scenario(const RunArgs& a) {
   if (r.frozen)
     spdlog::error("the simulation froze at t = {:.3f} s: {} became NaN or infinite (the recording holds every row before)",
                   sim.time_s(), sim.frozen_reason());
-  return flight_exit_code(recording_failed, r.frozen, r.stopped_by_signal);
+  if (r.stopped_by_crash)
+    spdlog::error("{}: the run stopped there (the recording holds every row up to it); "
+                  "[sim] stop_below_ground = false flies on", r.crash_reason);
+  return flight_exit_code(recording_failed, r.frozen, r.stopped_by_crash, r.stopped_by_signal);
 }
 
 }  // namespace

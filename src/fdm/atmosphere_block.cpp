@@ -8,8 +8,9 @@
 namespace pheagle {
 
 AtmosphereBlock::AtmosphereBlock(std::string name, double sea_level_temperature_K,
-                                 double sea_level_pressure_Pa)
-    : Block("atmosphere", std::move(name)), atm_(sea_level_temperature_K, sea_level_pressure_Pa) {
+                                 double sea_level_pressure_Pa, double alt_offset_ft)
+    : Block("atmosphere", std::move(name)), atm_(sea_level_temperature_K, sea_level_pressure_Pa),
+      alt_offset_ft_(alt_offset_ft) {
   alt_ = declare_input("alt_ft", 1, "ft", true, "geometric altitude");
   t_ = declare_output("temperature_K", 1, "K", true, "kinetic temperature");
   p_ = declare_output("pressure_psf", 1, "psf", true, "static pressure");
@@ -19,6 +20,8 @@ AtmosphereBlock::AtmosphereBlock(std::string name, double sea_level_temperature_
                 "sea-level temperature; the whole profile shifts by T_sl - 288.15 K");
   declare_param("sea_level_pressure_Pa", sea_level_pressure_Pa, "Pa", false,
                 "sea-level pressure (after density matching, when asked for)");
+  declare_param("alt_offset_ft", alt_offset_ft, "ft", false,
+                "the air at alt_ft is the 1976 air at alt_ft - alt_offset_ft (density-altitude offset)");
 }
 
 AtmosphereSampleEnglish atmosphere_at_ft(const Us76Atmosphere& atm, double alt_ft) {
@@ -28,7 +31,7 @@ AtmosphereSampleEnglish atmosphere_at_ft(const Us76Atmosphere& atm, double alt_f
 }
 
 void AtmosphereBlock::calc_direct_outputs(const BlockContext& c) const {
-  const AtmosphereSampleEnglish s = atmosphere_at_ft(atm_, c.in(alt_)[0]);
+  const AtmosphereSampleEnglish s = atmosphere_at_ft(atm_, c.in(alt_)[0] - alt_offset_ft_);
   c.out(t_)[0] = s.temperature_K;
   c.out(p_)[0] = s.pressure_psf;
   c.out(rho_)[0] = s.density_slugft3;
@@ -84,7 +87,10 @@ std::unique_ptr<Block> make_atmosphere(const std::string& name, const Config& pa
       params.fail("sea_level_pressure_Pa", "a positive pressure (Pa)",
                   params.describe("sea_level_pressure_Pa"));
   }
-  return std::make_unique<AtmosphereBlock>(name, t_sl, p_sl);
+  const double offset = params.number("alt_offset_ft", 0.0, "ft");
+  if (!(std::abs(offset) <= 100000))
+    params.fail("alt_offset_ft", "an offset from -100000 to 100000 ft", params.describe("alt_offset_ft"));
+  return std::make_unique<AtmosphereBlock>(name, t_sl, p_sl, offset);
 }
 
 }  // namespace
@@ -98,9 +104,11 @@ BlockType atmosphere_block_type() {
       "p = p_b (T_Mb / T_M)^(g0 M0 / (R* L_b)), or p_b exp(-g0 M0 (H - H_b) / (R* T_Mb)) when L_b = 0\n"
       "rho = p M0 / (R* T_M), T = T_M M/M0, a = sqrt(1.4 R* T_M / M0)\n"
       "R* = 8314.32 J/(kmol K), M0 = 28.9644 kg/kmol, g0 = 9.80665 m/s^2\n"
-      "match_density_slugft3 at match_alt_ft: p_sl scaled so rho(match_alt_ft) is the given density",
+      "match_density_slugft3 at match_alt_ft: p_sl scaled so rho(match_alt_ft) is the given density\n"
+      "alt_offset_ft: every output is that of the altitude alt_ft - alt_offset_ft",
       "sea_level_temperature_K = 288.15\n"
-      "sea_level_pressure_Pa = 101325\n",
+      "sea_level_pressure_Pa = 101325\n"
+      "alt_offset_ft = 0\n",
       make_atmosphere};
 }
 

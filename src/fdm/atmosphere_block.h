@@ -17,6 +17,10 @@
 //            the density at match_alt_ft is exactly the given one (the
 //            thesis's "trimmed atmosphere": the Navion's SAD density
 //            0.00237254 at 2.153 ft), temperatures unchanged.
+//            alt_offset_ft (0 ft): the air at alt_ft is the 1976 air at
+//            alt_ft - alt_offset_ft (a density-altitude offset: a scenario
+//            flies the SAD's air a few thousand feet up; [atmosphere]
+//            sad_air_at_ft in a scenario sets it, docs/scenarios.md).
 //   Equations: atmosphere_us76.h; valid -5 km to 86 km geometric, clamped
 //            outside (above 86 km the 1976 model is a different formulation).
 //   Conversions: 1 ft = 0.3048 m, 1 psf = 47.880259 Pa, 1 slug/ft^3 =
@@ -33,15 +37,18 @@ namespace pheagle {
 class AtmosphereBlock final : public Block {
  public:
   // Requires what Us76Atmosphere requires (the factory checks user input).
-  AtmosphereBlock(std::string name, double sea_level_temperature_K, double sea_level_pressure_Pa);
+  AtmosphereBlock(std::string name, double sea_level_temperature_K, double sea_level_pressure_Pa,
+                  double alt_offset_ft = 0);
 
   const Us76Atmosphere& model() const { return atm_; }
+  double alt_offset_ft() const { return alt_offset_ft_; }
 
   void calc_direct_outputs(const BlockContext& c) const override;
 
  private:
   // Fixed at load (declared as non-tunable parameters for documentation).
   Us76Atmosphere atm_;
+  double alt_offset_ft_;
   InputPort alt_;
   OutputPort t_, p_, rho_, a_;
 };

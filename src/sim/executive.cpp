@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "sim/crash_watch.h"
 #include "sim/lateness_histogram.h"
 #include "sim/realtime_pacer.h"
 #include "sim/wall_clock.h"
@@ -62,6 +63,7 @@ RunReport run_simulation(Simulation& sim, std::span<StepObserver* const> observe
     r.fifo = pacer->fifo();
   }
   ProgressBar bar(options.duration_s);
+  CrashWatch crash(sim);
 
   for (auto* o : observers) o->on_step(sim);
   const std::int64_t start_ns = monotonic_ns();
@@ -77,7 +79,15 @@ RunReport run_simulation(Simulation& sim, std::span<StepObserver* const> observe
       r.frozen_reason = sim.frozen_reason();
       break;
     }
-    for (auto* o : observers) o->on_step(sim);
+    for (auto* o : observers) o->on_step(sim);  // the step that crashed is recorded too
+    if (crash.rose() && r.crash_reason.empty()) {
+      r.crash_reason = crash.describe(sim);
+      if (options.stop_on_crash) {
+        r.stopped_by_crash = true;
+        break;
+      }
+      spdlog::warn("{}: flying on (stop_below_ground = false)", r.crash_reason);
+    }
     if (pacer) {
       lateness.add(pacer->wait(options.time_scale).lateness_us);
     } else if (options.progress && (sim.step_index() & 1023) == 0) {
@@ -112,6 +122,8 @@ std::string describe(const RunReport& r) {
     s += fmt::format("; overruns {}, lateness p50 {:.0f} us p99 {:.0f} us max {:.0f} us{}", r.overruns,
                      r.lateness_p50_us, r.lateness_p99_us, r.lateness_max_us, r.fifo ? " (SCHED_FIFO)" : "");
   if (r.frozen) s += "; FROZEN: " + r.frozen_reason + " went non-finite (the last good state is kept)";
+  if (r.stopped_by_crash) s += "; STOPPED: " + r.crash_reason;
+  else if (!r.crash_reason.empty()) s += "; flew on after: " + r.crash_reason;
   if (r.stopped_by_signal) s += fmt::format("; stopped by signal {}", r.stopped_by_signal);
   return s;
 }

@@ -30,6 +30,10 @@ struct RunOptions {
   double time_scale = 1;     // real time only: 2 = twice as fast as the wall clock
   bool progress = false;     // a progress bar on stderr (batch)
   bool try_fifo = true;      // real time: ask for SCHED_FIFO, warn when refused
+  // A crash flag (sim/crash_watch.h: a gear crash, a vehicle below the
+  // ground) ends the run; false flies on with a warning ([sim]
+  // stop_below_ground = false, for validation runs).
+  bool stop_on_crash = true;
 };
 
 struct RunReport {
@@ -42,11 +46,14 @@ struct RunReport {
   double drift_ms = 0;        // wall clock at the end minus the last deadline
   bool frozen = false;        // a non-finite state stopped the run
   std::string frozen_reason;  // what went non-finite (Simulation::frozen_reason)
+  std::string crash_reason;   // CrashWatch::describe at the first crash ("" = none)
+  bool stopped_by_crash = false;  // ... and the run ended there (RunOptions::stop_on_crash)
   int stopped_by_signal = 0;  // SIGINT / SIGTERM number, 0 when not
   bool fifo = false;          // real time ran at SCHED_FIFO
 };
 
-// Runs until duration, a frozen state, or a stop flag (non-zero).
+// Runs until duration, a frozen state, a crash (unless told to fly on), or a
+// stop flag (non-zero).
 RunReport run_simulation(Simulation& sim, std::span<StepObserver* const> observers,
                          const RunOptions& options, const std::atomic<int>& stop);
 

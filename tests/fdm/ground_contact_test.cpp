@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -430,8 +432,12 @@ TEST(GroundContact, AHardArrivalLatchesTheCrashFlagAndAGentleOneDoesNot) {
   EXPECT_EQ(f.at("gear.crashed_flag"), 1.0);       // ... and still reported
   // A flight finds the flag by its declared meaning (and pauses itself).
   const std::vector<SignalSlot> crash = f.sim->diagram().outputs_meaning(OutputMeaning::crashed_flag);
-  ASSERT_EQ(crash.size(), 1u);
-  EXPECT_EQ(crash[0].name, "gear.crashed_flag");
+  // The gear's, and the ground watch every [aircraft] has (fdm/below_ground.h).
+  ASSERT_EQ(crash.size(), 2u);
+  std::vector<std::string> names{crash[0].name, crash[1].name};
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names[0], "gear.crashed_flag");
+  EXPECT_EQ(names[1], "ground_watch.below_ground_flag");
   f.sim->initialize();                             // reset clears the latch
   EXPECT_EQ(f.at("gear.crashed_flag"), 0.0);
 

@@ -12,7 +12,7 @@ namespace {
 
 TEST(SnapshotSource, CopiesTheAircraftSignalsAndDerivesMach) {
   Scenario s = load_scenario(std::string(PHEAGLE_SOURCE_DIR) + "/scenarios/navion_aileron_step.toml",
-                             {{"initial.alt_ft", "5000"}, {"initial.theta", "\"3 deg\""}});
+                             {{"initial.alt_ft", "5000"}, {"atmosphere.sad_air_at_ft", "5000"}, {"initial.theta", "\"3 deg\""}});
   Simulation sim(std::move(s.diagram), s.solver);
   sim.initialize();
   sim.run_until(2.0);
@@ -26,8 +26,9 @@ TEST(SnapshotSource, CopiesTheAircraftSignalsAndDerivesMach) {
   EXPECT_GT(v.phi_rad, 0.01);  // rolling right after the aileron step
   EXPECT_EQ(v.q2, sim.signal("aircraft.quat").data[2]);
   EXPECT_EQ(v.aileron_rad, 2.0 * M_PI / 180.0);  // the control as the aircraft sees it
-  // Mach from the atmosphere's speed of sound at 5000 ft: about 1097 ft/s.
-  EXPECT_NEAR(v.mach, v.vt_fps / 1097.1, 0.002);
+  // Mach from the atmosphere's speed of sound: the SAD's air carried up to
+  // 5000 ft is the 1976 air at the SAD's 2.153 ft, 288.15 K: 1116.4 ft/s.
+  EXPECT_NEAR(v.mach, v.vt_fps / 1116.4, 0.002);
 }
 
 TEST(SnapshotSource, AModelWithoutAttitudeLeavesDefaults) {
