@@ -83,6 +83,12 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, fonts-dejavu-core")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# FFTW is GPL-2+ and pheagle links it, so the package is GPL-bound (README,
+# "Licences of what PhEagle links"). A .deb says its licence in its copyright
+# file; the field below is what CPack's other generators read.
+set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/cmake/binary_licence.txt)
+set(CPACK_RPM_PACKAGE_LICENSE "GPL-2.0-or-later")
+install(FILES cmake/binary_licence.txt DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
 include(CPack)
 
 if(PHEAGLE_FUZZ)
