@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "cli/composition_help.h"
+#include "cli/param_defaults.h"
 #include "cli/subcommands.h"
 #include "app/all_blocks.h"
 #include "sim/block_registry.h"
@@ -61,8 +62,10 @@ int help_block(const std::string& type) {
     fmt::print("Discrete states: {}\n", b->discrete_states().size());
   fmt::print("Parameters:\n");
   if (b->params().empty()) fmt::print("  (none declared)\n");
+  // Unit "1": dimensionless, or in the units of the signals it joins (a gain).
   for (const auto& p : b->params())
-    fmt::print("  {:<18} {:<8} {}{}\n", p.name, p.unit.empty() ? "" : p.unit, p.doc, p.tunable ? " [tunable]" : "");
+    fmt::print("  {:<18} {:<10} {:<26} {}{}\n", p.name, p.unit.empty() ? "1" : p.unit,
+               param_default_text(*t, p, load), p.doc, p.tunable ? " [tunable]" : "");
   fmt::print("\nEquations:\n{}\n\nExample:\n[blocks.my_{}]\ntype = \"{}\"\n{}\n", t->equations, type, type, t->example);
   return 0;
 }

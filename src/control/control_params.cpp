@@ -36,6 +36,19 @@ std::string read_unit(const Config& params, std::string_view key) {
   return unit;
 }
 
+std::string read_unit_or_implied(const Config& params, std::initializer_list<std::string_view> values) {
+  if (params.has("unit")) return read_unit(params);
+  static constexpr const char* kInternal[] = {"rad", "rad/s", "ft", "ft/s", "s", "lbf", "slug", "psf", "K", "g"};
+  for (std::string_view key : values) {
+    if (!params.has(key) || !params.is_string(key)) continue;
+    const auto q = parse_quantity(params.string(key));
+    if (!q || q->unit.empty() || q->unit == "1") continue;
+    for (const char* u : kInternal)
+      if (convert_units(1.0, q->unit, u)) return u;
+  }
+  return "";
+}
+
 std::string rate_unit_of(const std::string& unit) {
   if (unit.empty()) return "";
   std::string rate = unit;

@@ -4,6 +4,7 @@
 // them unchecked), plus the vector and rate conventions built on them.
 // Errors go through Config::fail, so they name file, line, expectation and
 // what was found.
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,11 @@ int read_size(const Config& params, int fallback = 1);
 // A unit key (default "unit"): absent or "" means unchecked; otherwise a
 // unit that sim/units.h knows.
 std::string read_unit(const Config& params, std::string_view key = "unit");
+// The same, and when `unit` is not written, the unit the first of `values`
+// written with one implies, in PhEagle's internal units: y_min = "-25 deg"
+// makes a pid speak rad (sim/units.h: ft, slug, lbf, s, rad and their
+// compounds). "" when neither says.
+std::string read_unit_or_implied(const Config& params, std::initializer_list<std::string_view> values);
 
 // The unit of a rate of `unit` ("rad" -> "rad/s") when sim/units.h knows it,
 // else "" (the rate is then taken as a bare number per second).

@@ -62,7 +62,8 @@ BlockType pid_block_type() {
       "kp = 2.0\nki = 0.5\nkd = 0.1\ntau_d_s = 0.05\ny_min = \"-25 deg\"\ny_max = \"25 deg\"\n"
       "unit = \"rad\"\n",
       [](const std::string& name, const Config& p, const LoadContext& load) -> std::unique_ptr<Block> {
-        const std::string unit = read_unit(p);
+        // y_min = "-25 deg" with no `unit` makes the pid speak rad.
+        const std::string unit = read_unit_or_implied(p, {"y_min", "y_max", "initial_i"});
         PidGains g;
         g.kp = p.number("kp", 1.0);
         g.ki = p.number("ki", 0.0);

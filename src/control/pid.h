@@ -23,7 +23,8 @@
 //   kb (1/s): anti-windup tracking gain, default ki/kp when kp > 0, else 1;
 //             0 turns anti-windup off. Larger kb pulls the integral back faster.
 //   initial_i: the integral's start value (e.g. a trim command), default 0.
-//   unit (text): the unit of y (the error's unit is not checked).
+//   unit (text): the unit of y (the error's unit is not checked); not written,
+//   the unit y_min, y_max or initial_i are written in implies ("-25 deg": rad).
 //
 // Why back-calculation (Astrom & Hagglund, "Advanced PID Control", 3.5): it
 // is continuous (no switching in the derivative, so the solver sees a smooth

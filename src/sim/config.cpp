@@ -3,8 +3,10 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
 #include <toml++/toml.h>
 
 #include "sim/input_file.h"
@@ -21,6 +23,9 @@ class TomlDocument {
   // Values a --set put in: dotted path -> the argument, so an error in one
   // names the --set, not the file it overrode.
   std::map<std::string, std::string> set_origins;
+  // Places already warned about (a bare angle): a table read twice, by a
+  // trim and by the block it trims, warns once.
+  std::set<std::string> warned;
 };
 
 namespace {
@@ -153,12 +158,34 @@ std::optional<double> quantity_of(const toml::node& n, std::string_view unit, st
 
 }  // namespace
 
+// A number with no unit where an angle is read is radians; beyond 0.5 rad
+// (28.6 deg) it was more likely meant in degrees (`amplitude = -2` flew
+// -114.6 deg of elevator): say so once, where it was written.
+static void warn_if_bare_angle(const toml::node& n, std::string_view key, double rad, const SourcePlace& where,
+                        std::set<std::string>& warned) {
+  if (!(std::abs(rad) > 0.5)) return;
+  std::string text;
+  if (n.is_number()) {
+    text = node_text(n);
+  } else if (auto s = n.value<std::string>()) {
+    const auto q = parse_quantity(*s);
+    if (!q || !q->unit.empty()) return;
+    text = *s;
+  } else {
+    return;
+  }
+  if (!warned.insert(where.str() + std::string(key)).second) return;
+  spdlog::warn("{}: {} = {} is a bare angle in rad ({:.1f} deg); write \"{} deg\" if degrees were meant",
+               where.str(), key, text, rad * 57.29577951308232, text);
+}
+
 double Config::number(std::string_view key, std::string_view unit) const {
   const auto* n = as_node(node(key));
   if (!n) fail_missing(key, unit.empty() ? "a number" : "a number in " + std::string(unit));
   std::string why;
   auto v = quantity_of(*n, unit, &why);
   if (!v) fail(key, why, node_text(*n));
+  if (unit == "rad") warn_if_bare_angle(*n, key, *v, place(key), doc_->warned);
   return *v;
 }
 
