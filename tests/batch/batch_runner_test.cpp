@@ -2,6 +2,7 @@
 // serially and on threads, statuses, resume after a kill, shards and merge.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <sstream>
@@ -269,6 +270,41 @@ final = ["lag.y"]
 TEST(BatchRunner, ShardTextIsChecked) {
   EXPECT_EQ(parse_shard("2/4"), (std::pair{2, 4}));
   for (const char* bad : {"0/4", "5/4", "2", "2/", "a/4", "2/4x", "-1/4"}) EXPECT_THROW(parse_shard(bad), InputError) << bad;
+}
+
+}  // namespace
+}  // namespace pheagle
+
+namespace pheagle {
+namespace {
+
+// A run whose vehicle goes below the ground (issue 15): the row says
+// "crashed" with when and where; a grid value that keeps it in the air is
+// "ok". The aileron step from the SAD's 2.153 ft meets the ground at 4.49 s
+// (tests/sim/below_ground_test.cpp finds that step from the free flight).
+TEST(BatchRunner, ARunBelowTheGroundIsRecordedAsCrashed) {
+  const auto d = batch_dir("below_ground");
+  write_file(d / "spiral.toml", "[sim]\nduration_s = 10\n[aircraft]\nsad = \"navion.sad\"\n"
+                                "[inputs]\naileron = { type = \"step\", at_s = 1, amplitude = \"2 deg\" }\n");
+  const auto study = write_file(d / "study.toml", R"(scenario = "spiral.toml"
+[grid]
+"initial.alt_ft" = [2.153, 4000]
+[outputs]
+min = ["aircraft.alt_ft"]
+)");
+  const BatchReport r = run_batch(load_study(study), d / "results.csv", BatchOptions{}, kNoStop);
+  EXPECT_EQ(r.crashed, 1);
+  EXPECT_EQ(r.ok, 1);
+  const auto rows = table_cells(d / "results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  const auto& header = rows[0];
+  const size_t status = static_cast<size_t>(std::find(header.begin(), header.end(), "status") - header.begin());
+  ASSERT_LT(status + 1, header.size());
+  EXPECT_EQ(rows[1][status], "crashed");
+  EXPECT_EQ(rows[1][status + 1].rfind("below ground at t = 4.490 s", 0), 0u) << rows[1][status + 1];
+  EXPECT_EQ(rows[2][status], "ok");
+  EXPECT_LT(std::stod(rows[1][2]), 0.0);  // the minimum altitude: the step below the ground
+  EXPECT_GT(std::stod(rows[2][2]), 3000.0);
 }
 
 }  // namespace
