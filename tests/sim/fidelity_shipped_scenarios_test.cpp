@@ -70,9 +70,10 @@ TEST(FidelityShippedScenarios, EveryScenarioLoadsAndFliesItsDurationUpToFiveMinu
     const RunReport r = run_simulation(sim, observers, o, no_stop);
     EXPECT_FALSE(r.frozen) << "froze at t = " << sim.time_s();
     EXPECT_TRUE(watch.finite) << "a recorded signal went non-finite by t = " << sim.time_s();
-    if (watch.min_alt_ft < 0)
+    if (watch.min_alt_ft < 0) {
       EXPECT_FALSE(r.crash_reason.empty()) << "went below the ground silently: alt_ft " << watch.min_alt_ft << " at t = "
                                            << watch.min_alt_at_s << " s";
+    }
     // A fly_ scenario is flown by a pilot: hands off for five minutes its
     // final approach meets the ground, which ends the flight as a crash
     // (said, above). A batch scenario flies its whole duration.
