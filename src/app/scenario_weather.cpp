@@ -24,6 +24,12 @@ std::unique_ptr<Block> make(const BlockRegistry& registry, const char* type, con
 
 }  // namespace
 
+bool is_weather_key(std::string_view key) {
+  for (const char* w : kWeatherKeys)
+    if (key == w) return true;
+  return false;
+}
+
 bool atmosphere_has_air_keys(const Config& atmosphere) {
   bool air = false;
   for (const std::string& k : atmosphere.keys()) {

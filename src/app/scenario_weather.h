@@ -11,6 +11,8 @@
 // rates into aircraft.gust_rate_body_radps. The turbulence is built for the
 // flight condition the aircraft starts at (altitude, airspeed, span). The
 // other [atmosphere] keys remain the atmosphere block's.
+#include <string_view>
+
 #include "sim/block_registry.h"
 #include "sim/config.h"
 #include "sim/diagram.h"
@@ -23,6 +25,8 @@ struct WeatherFlightCondition {
 
 // Marks the weather keys used (so the atmosphere block does not refuse
 // them) and says whether any key for the atmosphere itself remains.
+// Whether a key of [atmosphere] is one of the weather keys above.
+bool is_weather_key(std::string_view key);
 bool atmosphere_has_air_keys(const Config& atmosphere);
 
 // Adds and wires the blocks the weather keys ask for (none when absent).
