@@ -23,21 +23,27 @@ endif()
 
 add_library(pheagle_warnings INTERFACE)
 target_compile_options(pheagle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-  -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual
+  -Wno-sign-conversion -Wnon-virtual-dtor -Woverloaded-virtual)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports false -Wrestrict positives inside std::string operator+ (GCC bug 105329).
-  -Wno-restrict)
-if(PHEAGLE_SANITIZE)
+  target_compile_options(pheagle_warnings INTERFACE -Wno-restrict)
+endif()
+# The sanitizer build: AddressSanitizer and UBSan everywhere. With
+# PHEAGLE_FUZZ (clang) the same build also carries libFuzzer's coverage
+# instrumentation (-fsanitize=fuzzer-no-link): the test executables link as
+# usual and the harnesses in tests/fuzz link libFuzzer's driver, so one build
+# directory runs both the sanitizer suites and the fuzz smoke (scripts/run-tests.sh).
+if(PHEAGLE_SANITIZE OR PHEAGLE_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-
 if(PHEAGLE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "PHEAGLE_FUZZ needs clang: CC=clang CXX=clang++ cmake ... (scripts/fuzz.sh does this)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-    -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # -O1 after the Debug -O0: asserts stay on, but the harnesses and the
+  # sanitizer suites run several times faster than unoptimised.
+  add_compile_options(-fsanitize=fuzzer-no-link -O1)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -29,6 +29,15 @@ int expect_only_input_errors(F&& f) {
   return 0;
 }
 
+// A property every accepted input must keep (a decoded datagram encodes to
+// the same bytes again, an edited file still loads): a finding when broken.
+inline void require(bool holds, const char* what) {
+  if (!holds) {
+    std::fprintf(stderr, "fuzz: property broken: %s\n", what);
+    std::abort();
+  }
+}
+
 inline std::string text_of(const uint8_t* data, size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
@@ -41,6 +50,24 @@ inline std::filesystem::path scratch_file(const std::string& name) {
     return d;
   }();
   return dir / name;
+}
+
+// A folder of this process's own whose entries link to every shipped
+// scenario, so a fuzzed file written there finds them as it would beside
+// them (the flight catalog names its scenarios by file name).
+inline std::filesystem::path beside_scenarios() {
+  static const std::filesystem::path dir = [] {
+    const auto d = scratch_file("beside_scenarios");
+    const auto shipped = std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios";
+    std::filesystem::create_directories(d);
+    // and ../scenarios/ from there, as a study names its scenario
+    if (!std::filesystem::exists(scratch_file("scenarios"))) std::filesystem::create_directory_symlink(shipped, scratch_file("scenarios"));
+    for (const auto& e : std::filesystem::directory_iterator(shipped))
+      if (!std::filesystem::exists(d / e.path().filename()))
+        std::filesystem::create_symlink(e.path(), d / e.path().filename());
+    return d;
+  }();
+  return dir;
 }
 
 inline void write_file(const std::filesystem::path& p, const std::string& text) {
