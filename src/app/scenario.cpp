@@ -52,11 +52,16 @@ std::filesystem::path resolve_sad(const Config& aircraft, const LoadContext& loa
 // temperature profile with its pressure scaled so the density at the SAD
 // altitude is the SAD density (how the thesis trimmed the Navion). A SAD
 // describes one flight condition; this keeps its trim point a trim point.
-Config default_atmosphere(const Config& aircraft, const LoadContext& load, const std::string& origin) {
-  const SadData sad = load_sad_file(resolve_sad(aircraft, load), aircraft.place("sad"));
-  return Config::parse(fmt::format("match_density_slugft3 = {:.17g}\nmatch_alt_ft = {:.17g}\n",
-                                   sad.density_slugft3, sad.alt_ft),
-                       origin + " (the SAD's atmosphere)");
+Config default_atmosphere(const Config& aircraft, const LoadContext& load) {
+  const std::filesystem::path path = resolve_sad(aircraft, load);
+  const SadData sad = load_sad_file(path, aircraft.place("sad"));
+  // Each value names the SAD line it came from: a SAD altitude outside the
+  // atmosphere's table is an error in the SAD, at that line.
+  const auto at = [&](int entry) { return fmt::format("{}:{}", path.string(), sad.entry_line[static_cast<std::size_t>(entry - 1)]); };
+  Config air;
+  air.set_from_text("match_density_slugft3", fmt::format("{:.17g}", sad.density_slugft3), at(2));
+  air.set_from_text("match_alt_ft", fmt::format("{:.17g}", sad.alt_ft), at(1));
+  return air;
 }
 
 Config constant_source_table(double value) {
@@ -274,11 +279,11 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
     params.merge_from(root.table("initial"));
     params.mark_used("model");
     const Config atmosphere = root.table("atmosphere");
-    const Config air = atmosphere.keys().empty() ? default_atmosphere(aircraft, load, origin) : atmosphere;
+    const Config air = atmosphere.keys().empty() ? default_atmosphere(aircraft, load) : atmosphere;
     if (root.has("trim")) {  // [trim]: start from a trim point (fdm/trim_scenario.h)
       check_initial_with_trim(root.table("initial"), root.table("trim"));
       s.trim = trim_scenario_aircraft(root.table("trim"), params, air, registry, load);
-      apply_trim_state(params, *s.trim);
+      apply_trim_state(params, *s.trim, root.table("trim"));
     }
     add_block_from_table(builder, "aircraft", params, registry, load, "sixdof");
     add_block_from_table(builder, "atmosphere", air, registry, load, "atmosphere");
@@ -384,6 +389,7 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   const Config rec = root.table("record");
   s.record.enabled = rec.boolean("enabled", true);
   s.record.rate_hz = rec.number("rate_hz", 0.0, "");
+  s.record.rate_at = rec.place("rate_hz");
   if (s.record.rate_hz < 0) rec.fail("rate_hz", "a rate >= 0 (0 = every step)", rec.describe("rate_hz"));
   s.record.file = rec.string("file", "run.csv");
   if (!is_confined_relative_path(s.record.file))

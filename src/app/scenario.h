@@ -29,6 +29,7 @@ struct RecordColumn {
 struct RecordSettings {
   bool enabled = true;
   double rate_hz = 0;  // 0 = every step
+  SourcePlace rate_at;  // where rate_hz was written, for the check against dt_s
   std::string file = "run.csv";  // relative, inside the output folder
   double flush_period_s = 0.25;   // longest wall-clock time a row waits in memory
   std::vector<RecordColumn> columns;  // resolved against the diagram at start

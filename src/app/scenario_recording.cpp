@@ -21,7 +21,7 @@ int record_every_steps(const RecordSettings& record, double dt_s, const std::str
   // A rate of 1e-300 Hz is no step count: refused before any conversion.
   const int every = e >= 0.5 && e < 1e9 ? static_cast<int>(std::lround(e)) : 0;
   if (every < 1 || std::abs(e - every) > 1e-6)
-    throw InputError(SourcePlace{scenario_file, 0, 0}, "record.rate_hz",
+    throw InputError(record.rate_at.file.empty() ? SourcePlace{scenario_file, 0, 0} : record.rate_at, "record.rate_hz",
                      fmt::format("a rate that divides the step rate {:g} Hz", 1.0 / dt_s),
                      fmt::format("{:g} Hz", record.rate_hz));
   return every;

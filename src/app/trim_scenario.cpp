@@ -82,8 +82,9 @@ void check_initial_with_trim(const Config& initial, const Config& trim) {
   }
 }
 
-void apply_trim_state(Config& p, const TrimResult& t) {
-  const std::string origin = "[trim]";
+void apply_trim_state(Config& p, const TrimResult& t, const Config& trim) {
+  // A trimmed value the 6-DOF refuses names the [trim] table that made it.
+  const std::string origin = trim.place().str() + " ([trim])";
   p.set_from_text("alt_ft", num(-t.state[rb::kDown]), origin);
   p.set_from_text("u_fps", num(t.state[rb::kU]), origin);
   p.set_from_text("v_fps", num(t.state[rb::kV]), origin);

@@ -41,7 +41,7 @@ void check_initial_with_trim(const Config& initial, const Config& trim);
 
 // Writes the trimmed state into the 6-DOF's parameters (alt_ft, u/v/w_fps,
 // phi, theta, p, q, r; keeps north_ft, east_ft, psi).
-void apply_trim_state(Config& aircraft_params, const TrimResult& t);
+void apply_trim_state(Config& aircraft_params, const TrimResult& t, const Config& trim);
 
 // The trimmed value of a control ("elevator", "aileron", "rudder", "throttle").
 double trim_control_value(const TrimResult& t, const std::string& control);

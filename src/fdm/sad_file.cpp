@@ -148,7 +148,11 @@ SadData parse_sad(std::string_view text, const std::string& origin) {
   }
 
   SadData d;
-  for (int i = 0; i < kSadEntryCount; ++i) d.*kSadEntries[static_cast<size_t>(i)].field = entries[static_cast<size_t>(i)].value;
+  static_assert(std::tuple_size_v<decltype(d.entry_line)> == kSadEntryCount);
+  for (int i = 0; i < kSadEntryCount; ++i) {
+    d.*kSadEntries[static_cast<size_t>(i)].field = entries[static_cast<size_t>(i)].value;
+    d.entry_line[static_cast<size_t>(i)] = entries[static_cast<size_t>(i)].line;
+  }
 
   auto fail_entry = [&](int number, const std::string& expected, const std::string& found) {
     const RawEntry& e = entries[static_cast<size_t>(number - 1)];

@@ -91,6 +91,9 @@ struct SadData {
   double cyr_hat = 0;              // 46
   double cyda_per_rad = 0;         // 47
   double cydr_per_rad = 0;         // 48
+  // The line each entry was written on (entry n at [n - 1]), so a check made
+  // later (the SAD's atmosphere from entries 1-2) names the file's line.
+  std::array<int, 48> entry_line{};
 };
 
 inline constexpr int kSadEntryCount = 48;

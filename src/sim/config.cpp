@@ -47,6 +47,29 @@ std::string join_path(const std::string& path, std::string_view key) {
   return path.empty() ? std::string(key) : path + "." + std::string(key);
 }
 
+// toml++ copies a node without its source region (by design, toml++ issue
+// 49), so a copied table would lose every file:line. The copy is ours and
+// not const, so its regions are written back from the original's.
+void copy_sources(const toml::node& from, toml::node& to) {
+  const_cast<toml::source_region&>(to.source()) = from.source();
+  if (const auto* ft = from.as_table()) {
+    auto* tt = to.as_table();
+    for (const auto& [k, v] : *ft)
+      if (auto* w = tt ? tt->get(k.str()) : nullptr) copy_sources(v, *w);
+  } else if (const auto* fa = from.as_array()) {
+    auto* ta = to.as_array();
+    for (std::size_t i = 0; ta && i < fa->size() && i < ta->size(); ++i) copy_sources(*fa->get(i), *ta->get(i));
+  }
+}
+
+// The --set origins under table `from_path`, as they would be under `to_path`.
+void copy_set_origins(const std::map<std::string, std::string>& from, const std::string& from_path,
+                      std::map<std::string, std::string>& to, const std::string& to_path) {
+  const std::string prefix = from_path.empty() ? "" : from_path + ".";
+  for (const auto& [path, origin] : from)
+    if (path.compare(0, prefix.size(), prefix) == 0) to[join_path(to_path, path.substr(prefix.size()))] = origin;
+}
+
 }  // namespace
 
 Config::Config() : doc_(std::make_shared<TomlDocument>()) { table_ = &doc_->root; }
@@ -415,13 +438,19 @@ void Config::set_from_text(std::string_view dotted_path, std::string_view value_
 Config Config::detached_copy() const {
   auto doc = std::make_shared<TomlDocument>();
   doc->root = *as_table(table_);
+  copy_sources(*as_table(table_), doc->root);
+  copy_set_origins(doc_->set_origins, path_, doc->set_origins, path_);
   const void* t = &doc->root;
   return Config(doc, t, file_, path_);
 }
 
 void Config::merge_from(const Config& other) {
   auto* t = const_cast<toml::table*>(as_table(table_));
-  for (const auto& [k, v] : *as_table(other.table_)) t->insert_or_assign(k, v);
+  for (const auto& [k, v] : *as_table(other.table_)) {
+    t->insert_or_assign(k, v);
+    copy_sources(v, *t->get(k.str()));  // each value keeps its own file and line
+  }
+  copy_set_origins(other.doc_->set_origins, other.path_, doc_->set_origins, path_);
 }
 
 std::string Config::to_toml() const {

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string_view>
 
@@ -179,6 +180,10 @@ SeriesCursor::SeriesCursor(const CsvSeries& series, Interpolation interpolation,
 double sample_series(const std::vector<double>& t, const std::vector<double>& y, double t_s,
                      Interpolation interpolation, Outside before, Outside after, size_t& i) {
   const size_t n = t.size();
+  // A NaN time compares false with every row: without this it would walk
+  // past a one-row table (fuzz_ad_replay). It has no sample; the NaN then
+  // stops the run as any non-finite value does.
+  if (std::isnan(t_s)) return std::numeric_limits<double>::quiet_NaN();
   if (t_s < t.front()) return before == Outside::hold ? y.front() : 0.0;
   if (t_s > t.back()) return after == Outside::hold ? y.back() : 0.0;
   if (t_s == t.back()) return y.back();

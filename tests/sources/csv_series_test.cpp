@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "source_test_util.h"
@@ -96,6 +98,19 @@ TEST(SeriesCursor, BackwardsInTimeAfterForwardGivesTheSameValues) {
   for (double t = 0; t <= 4.0; t += 0.01) (void)walked.at(t);  // cursor now at the end
   for (double t : {3.7, 0.1, 2.2, 1.0, 0.0, 3.0})
     EXPECT_DOUBLE_EQ(walked.at(t), fresh.at(t)) << t;  // fresh starts from the beginning
+}
+
+// fuzz_ad_replay's first finding: a NaN time read past a one-row series
+// (heap overflow under ASan). Any table, one row or more, answers NaN.
+TEST(SeriesCursor, ANanTimeHasNoSampleEvenInAOneRowSeries) {
+  const CsvSeries one = parse_csv_series("time_s,x\n0,5\n", "one.csv", "time_s", "x", "");
+  const CsvSeries two = parse_csv_series("time_s,x\n0,5\n1,7\n", "two.csv", "time_s", "x", "");
+  for (const CsvSeries* s : {&one, &two})
+    for (Interpolation in : {Interpolation::linear, Interpolation::hold}) {
+      SeriesCursor c(*s, in, Outside::hold, Outside::hold);
+      EXPECT_TRUE(std::isnan(c.at(std::numeric_limits<double>::quiet_NaN())));
+      EXPECT_EQ(c.at(0.0), 5.0) << "a NaN leaves the cursor usable";
+    }
 }
 
 TEST(SeriesCursor, RepeatedTimesAreJumps) {
