@@ -66,6 +66,8 @@ pkg_check_modules(COMEDILIB REQUIRED IMPORTED_TARGET comedilib)
 target_link_libraries(pheagle_cab PUBLIC pheagle_sim pheagle_sources PRIVATE PkgConfig::COMEDILIB)
 # asio is header-only (libasio-dev), used without Boost.
 target_compile_definitions(pheagle_cab PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
+# The cab blocks and the cab station are the app's (the registry, [cab]).
+target_link_libraries(pheagle_app PUBLIC pheagle_cab)
 
 # Everything without a GL or window dependency, for tests and benchmarks.
 add_library(pheagle_core INTERFACE)

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "app/cab_station_setup.h"
 #include "app/scenario_recording.h"
 #include "sim/output_path.h"
 
@@ -19,6 +20,7 @@ void assemble_flight(AssembledFlight& f, const std::string& file, const std::vec
 
   f.sim = std::make_unique<Simulation>(sc.diagram, sc.solver);
   f.sim->initialize();
+  f.cab = attach_cab_station(*f.sim, sc.cab, sc.dt_s);
   f.session = std::make_unique<FlightSession>(*f.sim, sc.vehicle, o.commands);
   if (o.record && sc.record.enabled && !sc.record.columns.empty()) {
     f.recorder = std::make_unique<SwitchableRecorder>(f.out / sc.record.file, recorded_signals(f.sim->diagram(), sc.record),

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/flight_session.h"
+#include "cab/cab_station.h"
 #include "app/scenario.h"
 #include "io/switchable_recorder.h"
 #include "sim/simulation.h"
@@ -26,6 +27,8 @@ struct FlightAssemblyOptions {
 struct AssembledFlight {
   Scenario scenario;
   std::filesystem::path out;
+  // The cab station the cab blocks bind (app/cab_station_setup.h); null without cab blocks.
+  std::unique_ptr<cab::CabStation> cab;
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<FlightSession> session;
   // Controlled by the session's record commands; null when the scenario

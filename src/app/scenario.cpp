@@ -380,6 +380,8 @@ Scenario build_scenario(Config root, const std::string& origin, const std::files
   }
   display.check_all_used();
 
+  s.cab = read_cab_settings(root.table("cab"), dir, origin);
+
   // Recording.
   const Config rec = root.table("record");
   s.record.enabled = rec.boolean("enabled", true);

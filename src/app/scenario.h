@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cab_settings.h"
 #include "fdm/trim.h"
 #include "app/all_blocks.h"
 #include "sim/block_registry.h"
@@ -73,6 +74,7 @@ struct Scenario {
   // HUD): "aircraft" for an [aircraft] table, else "" (none).
   std::string vehicle;
   std::shared_ptr<const Diagram> diagram;
+  CabSettings cab;  // [cab]: how the cab station reaches the cab (app/cab_settings.h)
 };
 
 struct ScenarioOverride {

@@ -11,6 +11,7 @@
 #include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "io/csv_recorder.h"
+#include "app/cab_station_setup.h"
 #include "app/scenario_recording.h"
 #include "sim/executive.h"
 #include "app/scenario.h"
@@ -81,6 +82,7 @@ int run_scenario(const RunArgs& a) {
 
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
+  const auto cab_station = attach_cab_station(sim, sc.cab, sc.dt_s);  // null unless a cab block binds one
 
   std::vector<StepObserver*> observers;
   std::unique_ptr<CsvRecorder> recorder;

@@ -1,0 +1,82 @@
+#include "cab/cab_station.h"
+
+#include <chrono>
+
+#include "cab/ad_replay.h"
+#include "cab/cab_cards.h"
+#include "cab/cab_cycle.h"
+#include "cab/monotonic_clock.h"
+#include "cab/node_link.h"
+#include "cab/sim_cab_cards.h"
+#include "sim/input_error.h"
+
+namespace pheagle::cab {
+
+CabStation::CabStation(std::shared_ptr<const CabDefinition> cab, const CabStationOptions& options)
+    : cab_(std::move(cab)), options_(options) {
+  PHEAGLE_ASSERT(cab_ != nullptr);
+  gauges_ = rest_values(*cab_);
+  state_.remote = !options_.node.empty();
+  if (state_.remote) {
+    link_ = std::make_unique<NodeLink>(*cab_, options_.node, options_.dt_s, options_.timeout_s);
+  } else {
+    cards_ = open_cab_cards(*cab_, options_.backend);
+    cycle_ = std::make_unique<CabCycle>(*cab_, options_.dt_s, cards_->ad(), cards_->da(0), cards_->da(1));
+    if (!options_.replay_csv.empty()) {
+      if (cards_->sim() == nullptr)
+        throw std::runtime_error("an A/D replay (" + options_.replay_csv.string() +
+                                 ") drives the simulated cards only: use the sim backend, not '" + options_.backend + "'");
+      replay_ = std::make_unique<AdReplay>(options_.replay_csv);
+    }
+  }
+  state_.da_value = gauges_;
+  gauge_outputs(*cab_, gauges_, state_.da_V);
+  published_.publish(state_);
+}
+
+CabStation::~CabStation() = default;
+
+void CabStation::write_forces(const SafeForces& forces) {
+  // Stub until the force safety stage (issue 14) lands: the forces are
+  // accepted and dropped, so every force channel keeps writing 0 V
+  // (gauge_outputs holds DaRole::force channels at zero).
+  (void)forces;
+}
+
+SimCabCards* CabStation::sim_cards() { return cards_ ? cards_->sim() : nullptr; }
+
+const AdValues& CabStation::ad_values() const { return state_.ad_value; }
+
+void CabStation::cycle(double t_s) {
+  if (last_t_s_ && *last_t_s_ == t_s) return;  // already scanned this step
+  last_t_s_ = t_s;
+  const auto start = std::chrono::steady_clock::now();
+  if (link_) {
+    const double now_s = monotonic_s();
+    link_->poll_inputs(now_s);  // the node's answer to the last step's outputs
+    gauge_outputs(*cab_, gauges_, state_.da_V);
+    link_->send_outputs(state_.da_V, now_s);
+    state_.ad_V = link_->volts();
+    state_.ad_value = link_->values();
+    state_.fault = link_->fault();
+    state_.ad_faults = link_->node_ad_faults();
+    const LinkCounters& n = link_->counters();
+    state_.link_dropped = n.malformed + n.duplicate + n.stale;
+    state_.round_trip_s = link_->last_round_trip_s();
+  } else {
+    if (replay_) replay_->apply(t_s, *cards_->sim());
+    const CabScan& s = cycle_->run(gauges_);
+    for (std::size_t i = 0; i < cab_->ad_channels.size(); ++i) state_.ad_V[i] = s.ad[i].volts_V;
+    state_.ad_value = s.ad_value;
+    state_.da_V = s.da_V;
+    state_.fault = !s.all_fresh;
+    state_.ad_faults = s.ad_faults;
+  }
+  state_.da_value = gauges_;
+  ++state_.cycles;
+  state_.cycle_ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+  if (state_.cycle_ns > state_.cycle_max_ns) state_.cycle_max_ns = state_.cycle_ns;
+  published_.publish(state_);
+}
+
+}  // namespace pheagle::cab

@@ -1,0 +1,114 @@
+#pragma once
+// The cab station: the one object per process that owns the cab's I/O,
+// either the cards in this process (backend sim|port|comedi, one CabCycle
+// a step) or a NodeLink to a remote `pheagle io-node` (`[cab] node =
+// "host:port"`). The cab blocks (cab/cab_blocks.h) reach it through their
+// host binding "cab_station", bound per run by the program that runs the
+// scenario (app/cab_station_setup.h); a scratch context (trim, linearize)
+// never carries it, so it never touches the cards.
+//
+// Per step, on the sim thread:
+//   stage_gauges(values)  the instrument block's engineering values (by
+//                         da_channels index), written at the next cycle;
+//   cycle(t_s)            one scan: A/D in, D/A out (or one datagram each
+//                         way to the node); a second call at the same t_s
+//                         is free and returns the same scan, so whichever
+//                         cab block updates first runs it;
+//   write_forces(forces)  THE entry point for stick-force commands, called
+//                         only by the force safety stage (issue 14). Until
+//                         that stage exists it is a stub: every force
+//                         channel stays at 0 V whatever it is given.
+// Nothing here allocates or throws after construction. The panel reads a
+// copy published each cycle through a lock-free latest-value cell (view()).
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cab/cab_definition.h"
+#include "cab/cab_scaling.h"
+#include "sim/latest_value.h"
+
+namespace pheagle::cab {
+
+class CabCards;
+class CabCycle;
+class NodeLink;
+class AdReplay;
+class SimCabCards;
+
+struct CabStationOptions {
+  std::string backend = "sim";          // sim | port | comedi (ignored with a node)
+  std::string node;                     // "host:port" of a pheagle io-node; empty: local cards
+  std::filesystem::path replay_csv;     // sim backend only: time_s, ad0_V .. ad15_V drive the A/D inputs
+  double timeout_s = 0.050;             // node silence that raises the fault
+  double dt_s = 0.01;                   // the step (smoothing filters)
+};
+
+// The three stick-force commands after the safety stage, normalized -1..1.
+struct SafeForces {
+  double pitch_nd = 0, roll_nd = 0, yaw_nd = 0;
+};
+
+// What the panel shows: plain data, copied whole across threads.
+struct CabStationView {
+  AdValues ad_V{};        // A/D volts by ad_channels index
+  AdValues ad_value{};    // engineering, smoothed
+  DaValues da_value{};    // what each D/A channel shows (by da_channels index)
+  DaValues da_V{};        // the volts written
+  std::uint64_t cycles = 0;
+  std::uint64_t ad_faults = 0;       // conversions that timed out, in total (node: the node's count)
+  std::uint64_t link_dropped = 0;    // node datagrams dropped (malformed, stale, duplicated)
+  bool fault = false;                // the last cycle did not read every A/D channel (or the node is silent)
+  bool remote = false;               // through an I/O node
+  double cycle_ns = 0;               // the last cycle's cost
+  double cycle_max_ns = 0;           // the largest since start
+  double round_trip_s = 0;           // node only: the last reply's round trip
+};
+
+class CabStation {
+ public:
+  // Opens the backend or the node link. Throws std::runtime_error (a
+  // backend that cannot work here, a node address that does not resolve) or
+  // InputError (a bad replay CSV) with what to do about it.
+  CabStation(std::shared_ptr<const CabDefinition> cab, const CabStationOptions& options);
+  ~CabStation();
+  CabStation(const CabStation&) = delete;
+  CabStation& operator=(const CabStation&) = delete;
+
+  const CabDefinition& cab() const { return *cab_; }
+  const CabStationOptions& options() const { return options_; }
+
+  void stage_gauges(const DaValues& values) { gauges_ = values; }
+  // Called only by the force safety stage (issue 14). Stub: forces stay 0 V.
+  void write_forces(const SafeForces& forces);
+  void cycle(double t_s);
+
+  // The last cycle, on the sim thread.
+  const AdValues& ad_values() const;  // engineering, by ad_channels index
+  bool fault() const { return state_.fault; }
+  bool has_cycled() const { return state_.cycles > 0; }
+  const DaValues& da_volts() const { return state_.da_V; }
+  const CabStationView& state() const { return state_; }
+
+  // Any thread: the newest published copy.
+  const CabStationView& view() { return published_.read(); }
+  // The simulated cards (sim backend), for tests and windows; null otherwise.
+  SimCabCards* sim_cards();
+
+ private:
+  std::shared_ptr<const CabDefinition> cab_;
+  CabStationOptions options_;
+  std::unique_ptr<CabCards> cards_;
+  std::unique_ptr<CabCycle> cycle_;
+  std::unique_ptr<NodeLink> link_;
+  std::unique_ptr<AdReplay> replay_;
+  DaValues gauges_{};
+  std::optional<double> last_t_s_;
+  CabStationView state_;
+  LatestValue<CabStationView> published_;
+};
+
+}  // namespace pheagle::cab
