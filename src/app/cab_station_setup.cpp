@@ -36,6 +36,14 @@ std::unique_ptr<cab::CabStation> attach_cab_station(Simulation& sim, const CabSe
   } catch (const std::exception& e) {
     throw InputError(settings.place, std::string("the cab station: ") + e.what());
   }
+  // Which of the two phases a block runs (cab/cab_station.h); the station does the other.
+  bool reader = false, writer = false;
+  for (const HostBindingSlot& h : slots) {
+    const auto* user = dynamic_cast<const cab::CabStationUser*>(h.block);
+    reader = reader || user->reads_inputs();
+    writer = writer || user->writes_outputs();
+  }
+  station->set_phase_users(reader, writer);
   for (const HostBindingSlot& h : slots) sim.bind_host(h, station.get());
   return station;
 }

@@ -11,6 +11,11 @@ CabCycle::CabCycle(const CabDefinition& cab, double dt_s, AdConverter& ad, DaCon
 }
 
 const CabScan& CabCycle::run(const DaValues& values) {
+  scan_inputs();
+  return write_outputs(values);
+}
+
+const CabScan& CabCycle::scan_inputs() {
   scan_.all_fresh = true;
   for (std::size_t i = 0; i < cab_.ad_channels.size(); ++i) {
     scan_.ad[i] = ad_.read(cab_.ad_channels[i].channel);
@@ -21,7 +26,10 @@ const CabScan& CabCycle::run(const DaValues& values) {
   scaler_.update(volts_, fresh_);
   scan_.ad_value = scaler_.values();
   scan_.ad_faults = ad_.fault_count();
+  return scan_;
+}
 
+const CabScan& CabCycle::write_outputs(const DaValues& values) {
   gauge_outputs(cab_, values, scan_.da_V);
   for (std::size_t i = 0; i < cab_.da_channels.size(); ++i) {
     const DaChannel& ch = cab_.da_channels[i];

@@ -27,7 +27,11 @@ class CabCycle {
   CabCycle(const CabDefinition& cab, double dt_s, AdConverter& ad, DaConverter& da16, DaConverter& da12);
 
   // `values` by da_channels index (rest_values() for the gauges nothing drives).
+  // run() = scan_inputs() then write_outputs(values); the cab station calls
+  // the two halves at their own points of the step.
   const CabScan& run(const DaValues& values);
+  const CabScan& scan_inputs();
+  const CabScan& write_outputs(const DaValues& values);
   const CabScan& last() const { return scan_; }
 
  private:

@@ -105,7 +105,7 @@ void CabInceptorBlock::calc_update(const BlockContext& c, double* xd_next) const
     xd_next[connected_state_] = 0;
     return;
   }
-  station->cycle(c.t_s());
+  station->read_inputs(c.t_s());
   const bool fault = station->fault();
   xd_next[fault_state_] = fault ? 1 : 0;
   xd_next[connected_state_] = fault ? 0 : 1;

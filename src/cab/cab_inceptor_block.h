@@ -26,8 +26,9 @@
 //     trims (5)           pitch trim deflection, pitch trim position, roll
 //                         trim deflection, roll trim position, yaw trim position
 //     velocities (3)      pitch, roll, yaw stick velocity
-//   Discrete states: the 16 A/D values, connected, fault, levers_valid: each update copies
-//     the station's last scan (zero-order hold over the step).
+//   Discrete states: the 16 A/D values, connected, fault, levers_valid: each
+//     update runs the station's A/D phase (CabStation::read_inputs) and
+//     copies the scan (zero-order hold over the step).
 //   Host binding "cab_station" (cab/cab_station.h): unbound, the block holds
 //     centre and reports connected_flag 0.
 #include <memory>
@@ -53,6 +54,8 @@ class CabInceptorBlock final : public Block, public CabStationUser {
   void calc_direct_outputs(const BlockContext& c) const override;
   void calc_update(const BlockContext& c, double* xd_next) const override;
   const std::shared_ptr<const CabDefinition>& cab_definition() const override { return cab_; }
+  bool reads_inputs() const override { return true; }
+  bool writes_outputs() const override { return false; }
 
  private:
   // Index of each named A/D channel in the discrete states (-1: not in the cab file).

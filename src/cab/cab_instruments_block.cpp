@@ -58,7 +58,7 @@ void CabInstrumentsBlock::calc_update(const BlockContext& c, double* xd_next) co
   DaValues values;
   gauge_values(c, values);
   station->stage_gauges(values);
-  station->cycle(c.t_s());
+  station->write_outputs(c.t_s());
   xd_next[0] = station->fault() ? 1 : 0;
 }
 

@@ -18,8 +18,8 @@
 //       V = volts_V[0] + f (volts_V[1] - volts_V[0]); negate flips v first.
 //     Force channels: 0 V (the feel and its safety stage, issue 14, own them).
 //   State output: fault_flag ("1"): the station's last cycle faulted.
-//   Discrete state: fault. Each update stages the gauge values in the
-//     station and runs its cycle (once per step, whichever cab block is first).
+//   Discrete state: fault. Each update stages this step's gauge values in
+//     the station and runs its D/A phase (CabStation::write_outputs).
 //   Host binding "cab_station" (cab/cab_station.h); unbound, only the
 //     outputs are computed (batch runs without a station record them too).
 #include <memory>
@@ -42,6 +42,8 @@ class CabInstrumentsBlock final : public Block, public CabStationUser {
   void calc_direct_outputs(const BlockContext& c) const override;
   void calc_update(const BlockContext& c, double* xd_next) const override;
   const std::shared_ptr<const CabDefinition>& cab_definition() const override { return cab_; }
+  bool reads_inputs() const override { return false; }
+  bool writes_outputs() const override { return true; }
 
  private:
   // The values of every D/A channel: inputs where declared, rest otherwise.

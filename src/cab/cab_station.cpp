@@ -1,6 +1,7 @@
 #include "cab/cab_station.h"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "cab/ad_replay.h"
 #include "cab/cab_cards.h"
@@ -47,15 +48,50 @@ SimCabCards* CabStation::sim_cards() { return cards_ ? cards_->sim() : nullptr; 
 
 const AdValues& CabStation::ad_values() const { return state_.ad_value; }
 
-void CabStation::cycle(double t_s) {
-  if (last_t_s_ && *last_t_s_ == t_s) return;  // already scanned this step
-  last_t_s_ = t_s;
+void CabStation::set_phase_users(bool inputs_read_by_block, bool outputs_written_by_block) {
+  reader_block_ = inputs_read_by_block;
+  writer_block_ = outputs_written_by_block;
+}
+
+namespace {
+double ns_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+void CabStation::read_inputs(double t_s) {
+  if (read_t_s_ && *read_t_s_ == t_s) return;  // already scanned this step
+  read_t_s_ = t_s;
   const auto start = std::chrono::steady_clock::now();
+  scan(t_s);
+  read_ns_ = ns_since(start);
+  if (!writer_block_) {
+    write_ns_ = 0;
+    write_outputs(t_s);  // the rest values: forces at 0 V, and a node hears from the sim
+  }
+}
+
+void CabStation::write_outputs(double t_s) {
+  if (written_t_s_ && *written_t_s_ == t_s) return;
+  written_t_s_ = t_s;
+  if (!reader_block_ && !(read_t_s_ && *read_t_s_ == t_s)) {
+    read_t_s_ = t_s;
+    const auto start = std::chrono::steady_clock::now();
+    scan(t_s);
+    read_ns_ = ns_since(start);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  write(t_s);
+  write_ns_ = ns_since(start);
+  ++state_.cycles;  // a step's cycle ends with its writes
+  state_.cycle_ns = read_ns_ + write_ns_;
+  if (state_.cycle_ns > state_.cycle_max_ns) state_.cycle_max_ns = state_.cycle_ns;
+  publish();
+}
+
+void CabStation::scan(double t_s) {
   if (link_) {
-    const double now_s = monotonic_s();
-    link_->poll_inputs(now_s);  // the node's answer to the last step's outputs
-    gauge_outputs(*cab_, gauges_, state_.da_V);
-    link_->send_outputs(state_.da_V, now_s);
+    link_->poll_inputs(monotonic_s());  // the node's answer to the last step's outputs
     state_.ad_V = link_->volts();
     state_.ad_value = link_->values();
     state_.fault = link_->fault();
@@ -63,20 +99,26 @@ void CabStation::cycle(double t_s) {
     const LinkCounters& n = link_->counters();
     state_.link_dropped = n.malformed + n.duplicate + n.stale;
     state_.round_trip_s = link_->last_round_trip_s();
+    return;
+  }
+  if (replay_) replay_->apply(t_s, *cards_->sim());
+  const CabScan& s = cycle_->scan_inputs();
+  for (std::size_t i = 0; i < cab_->ad_channels.size(); ++i) state_.ad_V[i] = s.ad[i].volts_V;
+  state_.ad_value = s.ad_value;
+  state_.fault = !s.all_fresh;
+  state_.ad_faults = s.ad_faults;
+}
+
+void CabStation::write(double) {
+  if (link_) {
+    gauge_outputs(*cab_, gauges_, state_.da_V);
+    link_->send_outputs(state_.da_V, monotonic_s());
   } else {
-    if (replay_) replay_->apply(t_s, *cards_->sim());
-    const CabScan& s = cycle_->run(gauges_);
-    for (std::size_t i = 0; i < cab_->ad_channels.size(); ++i) state_.ad_V[i] = s.ad[i].volts_V;
-    state_.ad_value = s.ad_value;
-    state_.da_V = s.da_V;
-    state_.fault = !s.all_fresh;
-    state_.ad_faults = s.ad_faults;
+    state_.da_V = cycle_->write_outputs(gauges_).da_V;
   }
   state_.da_value = gauges_;
-  ++state_.cycles;
-  state_.cycle_ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
-  if (state_.cycle_ns > state_.cycle_max_ns) state_.cycle_max_ns = state_.cycle_ns;
-  published_.publish(state_);
 }
+
+void CabStation::publish() { published_.publish(state_); }
 
 }  // namespace pheagle::cab

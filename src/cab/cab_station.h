@@ -7,17 +7,24 @@
 // scenario (app/cab_station_setup.h); a scratch context (trim, linearize)
 // never carries it, so it never touches the cards.
 //
-// Per step, on the sim thread:
-//   stage_gauges(values)  the instrument block's engineering values (by
-//                         da_channels index), written at the next cycle;
-//   cycle(t_s)            one scan: A/D in, D/A out (or one datagram each
-//                         way to the node); a second call at the same t_s
-//                         is free and returns the same scan, so whichever
-//                         cab block updates first runs it;
+// Per step, on the sim thread, two phases at their own points of the step:
+//   read_inputs(t_s)      the A/D scan (or the node's newest answer), run by
+//                         the inceptor block's update before the values are
+//                         flown, so the stick has no extra step of delay;
+//   stage_gauges(values) + write_outputs(t_s)
+//                         the D/A writes (or one outputs datagram to the
+//                         node), run by the instrument block's update with
+//                         the values of this step;
+//   cycle(t_s)            both (the panel's test hooks, benchmarks);
 //   write_forces(forces)  THE entry point for stick-force commands, called
 //                         only by the force safety stage (issue 14). Until
 //                         that stage exists it is a stub: every force
 //                         channel stays at 0 V whatever it is given.
+// Each phase runs once per step time (a second call at the same t_s is
+// free). A station without an instrument block (set_phase_users) writes the
+// rest values in read_inputs, so the forces are rewritten at 0 V and a node
+// hears from the sim every step; one without an inceptor block scans the
+// A/D in write_outputs, so the panel still shows the inputs.
 // Nothing here allocates or throws after construction. The panel reads a
 // copy published each cycle through a lock-free latest-value cell (view()).
 #include <array>
@@ -81,10 +88,17 @@ class CabStation {
   const CabDefinition& cab() const { return *cab_; }
   const CabStationOptions& options() const { return options_; }
 
+  // Which phases blocks call (app/cab_station_setup.cpp says, at bind).
+  void set_phase_users(bool inputs_read_by_block, bool outputs_written_by_block);
   void stage_gauges(const DaValues& values) { gauges_ = values; }
   // Called only by the force safety stage (issue 14). Stub: forces stay 0 V.
   void write_forces(const SafeForces& forces);
-  void cycle(double t_s);
+  void read_inputs(double t_s);
+  void write_outputs(double t_s);
+  void cycle(double t_s) {
+    read_inputs(t_s);
+    write_outputs(t_s);
+  }
 
   // The last cycle, on the sim thread.
   const AdValues& ad_values() const;  // engineering, by ad_channels index
@@ -106,7 +120,13 @@ class CabStation {
   std::unique_ptr<NodeLink> link_;
   std::unique_ptr<AdReplay> replay_;
   DaValues gauges_{};
-  std::optional<double> last_t_s_;
+  void scan(double t_s);
+  void write(double t_s);
+  void publish();
+
+  bool reader_block_ = false, writer_block_ = false;
+  std::optional<double> read_t_s_, written_t_s_;
+  double read_ns_ = 0, write_ns_ = 0;
   CabStationView state_;
   LatestValue<CabStationView> published_;
 };
