@@ -17,9 +17,9 @@ std::unique_ptr<cab::CabStation> attach_cab_station(Simulation& sim, const CabSe
       def = user->cab_definition();
       first = h.block->name();
     } else if (user->cab_definition()->file != def->file) {
-      throw InputError(settings.place, "cab blocks", "one cab file for every cab block of a run",
-                       "'" + first + "' reads " + def->file + ", '" + h.block->name() + "' reads " +
-                           user->cab_definition()->file);
+      throw InputError(settings.place, "the cab blocks of a run read one cab file (their cab_file): '" + first +
+                                           "' reads " + def->file + ", '" + h.block->name() + "' reads " +
+                                           user->cab_definition()->file);
     }
   }
   cab::CabStationOptions o;
