@@ -32,7 +32,6 @@ CabStation::CabStation(std::shared_ptr<const CabDefinition> cab, const CabStatio
   }
   state_.da_value = gauges_;
   gauge_outputs(*cab_, gauges_, state_.da_V);
-  published_.publish(state_);
 }
 
 CabStation::~CabStation() = default;
@@ -86,7 +85,6 @@ void CabStation::write_outputs(double t_s) {
   ++state_.cycles;  // a step's cycle ends with its writes
   state_.cycle_ns = read_ns_ + write_ns_;
   if (state_.cycle_ns > state_.cycle_max_ns) state_.cycle_max_ns = state_.cycle_ns;
-  publish();
 }
 
 void CabStation::scan(double t_s) {
@@ -118,7 +116,5 @@ void CabStation::write(double) {
   }
   state_.da_value = gauges_;
 }
-
-void CabStation::publish() { published_.publish(state_); }
 
 }  // namespace pheagle::cab

@@ -25,8 +25,8 @@
 // rest values in read_inputs, so the forces are rewritten at 0 V and a node
 // hears from the sim every step; one without an inceptor block scans the
 // A/D in write_outputs, so the panel still shows the inputs.
-// Nothing here allocates or throws after construction. The panel reads a
-// copy published each cycle through a lock-free latest-value cell (view()).
+// Nothing here allocates or throws after construction. The panel sees a
+// copy of state() that the flight's publisher puts in each FlyFrame.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -36,7 +36,6 @@
 
 #include "cab/cab_definition.h"
 #include "cab/cab_scaling.h"
-#include "sim/latest_value.h"
 
 namespace pheagle::cab {
 
@@ -59,7 +58,7 @@ struct SafeForces {
   double pitch_nd = 0, roll_nd = 0, yaw_nd = 0;
 };
 
-// What the panel shows: plain data, copied whole across threads.
+// What the panel shows: plain data, copied whole into each frame.
 struct CabStationView {
   AdValues ad_V{};        // A/D volts by ad_channels index
   AdValues ad_value{};    // engineering, smoothed
@@ -86,6 +85,7 @@ class CabStation {
   CabStation& operator=(const CabStation&) = delete;
 
   const CabDefinition& cab() const { return *cab_; }
+  const std::shared_ptr<const CabDefinition>& definition() const { return cab_; }
   const CabStationOptions& options() const { return options_; }
 
   // Which phases blocks call (app/cab_station_setup.cpp says, at bind).
@@ -107,8 +107,6 @@ class CabStation {
   const DaValues& da_volts() const { return state_.da_V; }
   const CabStationView& state() const { return state_; }
 
-  // Any thread: the newest published copy.
-  const CabStationView& view() { return published_.read(); }
   // The simulated cards (sim backend), for tests and windows; null otherwise.
   SimCabCards* sim_cards();
 
@@ -122,13 +120,11 @@ class CabStation {
   DaValues gauges_{};
   void scan(double t_s);
   void write(double t_s);
-  void publish();
 
   bool reader_block_ = false, writer_block_ = false;
   std::optional<double> read_t_s_, written_t_s_;
   double read_ns_ = 0, write_ns_ = 0;
   CabStationView state_;
-  LatestValue<CabStationView> published_;
 };
 
 }  // namespace pheagle::cab

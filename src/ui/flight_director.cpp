@@ -80,6 +80,7 @@ FlightInfo FlightDirector::info_for(const Flight& f) const {
     info.heading_deg = f.sim->signal(v + ".psi_rad").data[0] * 180 / 3.14159265358979323846;
   }
   info.can_record = f.recorder != nullptr;
+  if (f.cab) info.cab = f.cab->definition();
   return info;
 }
 
@@ -125,6 +126,8 @@ DirectorReport FlightDirector::run(FlightRequest first, const std::atomic<int>& 
         for (int i = 0; i < 3; ++i) cur.frame.stick[i] = cur.stick[i];
         cur.frame.inceptor_connected = *cur.connected != 0;
       }
+      cur.frame.has_cab = cur.cab != nullptr;
+      if (cur.cab) cur.frame.cab = cur.cab->state();
       cur.frame.num_charts = static_cast<int>(cur.charts.size());
       for (std::size_t i = 0; i < cur.charts.size(); ++i) cur.frame.chart[i] = cur.charts[i].data[0];
       win.frames().publish(cur.frame);

@@ -6,6 +6,7 @@
 #include <array>
 
 #include "app/flight_session.h"
+#include "cab/cab_station.h"
 #include "sim/vehicle_snapshot.h"
 
 namespace pheagle {
@@ -19,6 +20,8 @@ struct FlyFrame {
   bool has_inceptor = false;
   int num_charts = 0;
   std::array<double, kMaxCharts> chart{};  // values of the chart signals at sim time
+  bool has_cab = false;    // a cab station runs in this flight (cab/cab_station.h)
+  cab::CabStationView cab;  // its last cycle: A/D, D/A, faults, cost
 };
 
 }  // namespace pheagle

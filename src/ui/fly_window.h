@@ -66,6 +66,8 @@ struct FlightInfo {
   bool has_trim = false;
   double trim_alt_ft = 5000, trim_vt_fps = 175, heading_deg = 0;
   bool can_record = false;  // the scenario names signals to record
+  // The cab the flight's cab station drives (the panel's Cab page); null without one.
+  std::shared_ptr<const cab::CabDefinition> cab;
 };
 
 // The instructor's choice of the next flight: a scenario and --set

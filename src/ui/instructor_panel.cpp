@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "ui/cab_page.h"
+
 namespace pheagle {
 
 namespace {
@@ -177,6 +179,9 @@ void InstructorPanel::draw(const FlyFrame& f, const PanelStatus& st) {
     ImGui::Text("elevator %+.2f deg  aileron %+.2f deg", v.elevator_rad / kDeg, v.aileron_rad / kDeg);
     ImGui::Text("rudder %+.2f deg  throttle %.2f", v.rudder_rad / kDeg, v.throttle);
   }
+
+  if (flight_.cab && f.has_cab && ImGui::CollapsingHeader("Cab", ImGuiTreeNodeFlags_DefaultOpen))
+    draw_cab_page(*flight_.cab, f.cab);  // ui/cab_page.h
 
   if (!history_.empty() && ImGui::CollapsingHeader("Strip charts", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (s.sim_time_s != last_chart_t_) {

@@ -94,7 +94,6 @@ TEST(CabStation, EachPhaseRunsOncePerStepTime) {
   EXPECT_EQ(conversions(), 2 * after_one);
   EXPECT_EQ(s.station.state().cycles, 2u);
   EXPECT_GT(s.station.state().cycle_ns, 0.0);
-  EXPECT_EQ(s.station.view().cycles, 2u);  // the panel's copy follows
 }
 
 TEST(CabStation, WithoutAnInstrumentBlockTheReadPhaseRewritesTheRestValues) {
@@ -137,15 +136,18 @@ TEST(CabStation, AStepAllocatesNothing) {
   s.station.set_phase_users(true, true);
   DaValues values = rest_values(*s.def);
   s.station.cycle(0.0);
+  std::uint64_t last_cycles = 0;
   testing::AllocationCounter counter;
   for (int k = 1; k <= 200; ++k) {
     values[da(*s.def, "airspeed")] = k;
     s.station.stage_gauges(values);
     s.station.read_inputs(0.01 * k);
     s.station.write_outputs(0.01 * k);
-    (void)s.station.view();
+    const CabStationView copy = s.station.state();  // what the publisher copies into each frame
+    last_cycles = copy.cycles;
   }
   EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(last_cycles, 201u);
 }
 
 // An I/O node in this process, polled on its own thread as `pheagle io-node` does.
