@@ -5,6 +5,9 @@
 // overruns, resyncs, drift (ms), stick->output and stick->frame delay (ms,
 // the keyboard's samples, one per frame), frames per second.
 //
+// The Cab variants fly scenarios/cab_navion.toml instead: the cab station on
+// the simulated cards inside every step (cab_cycle_us_mean/max: its cost).
+//
 //   xvfb-run -a build/bench/realtime_fly_bench                      # 10 s
 //   PHEAGLE_RT_SECONDS=600 xvfb-run -a build/bench/realtime_fly_bench   # the 10-minute drift run
 #include <benchmark/benchmark.h>
@@ -14,6 +17,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "app/cab_station_setup.h"
 #include "app/flight_session.h"
 #include "app/scenario.h"
 #include "sim/snapshot_source.h"
@@ -28,15 +32,16 @@ double seconds() {
   return s ? std::atof(s) : 10.0;
 }
 
-void run_flight(benchmark::State& state, bool window, bool busy_core) {
+void run_flight(benchmark::State& state, bool window, bool busy_core, const char* scenario = "fly_navion.toml") {
   if (window && std::getenv("DISPLAY") == nullptr) {
     state.SkipWithError("no DISPLAY: run under xvfb-run");
     return;
   }
   for (auto _ : state) {
-    Scenario sc = load_scenario(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / "fly_navion.toml");
+    Scenario sc = load_scenario(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "scenarios" / scenario);
     Simulation sim(std::move(sc.diagram), sc.solver);
     sim.initialize();
+    const auto cab = attach_cab_station(sim, sc.cab, sc.dt_s);  // null for fly_navion
     FlightSession session(sim, sc.vehicle);
     std::unique_ptr<FlyWindow> win;
     SnapshotSource source(sim.diagram(), "aircraft");
@@ -55,6 +60,8 @@ void run_flight(benchmark::State& state, bool window, bool busy_core) {
       session.set_publisher([&](const Simulation& s, const FlightStats& st) {
         source.fill(s, &frame.vehicle);
         frame.stats = st;
+        frame.has_cab = cab != nullptr;
+        if (cab) frame.cab = cab->state();
         win->frames().publish(frame);
       });
       win->start();
@@ -99,15 +106,25 @@ void run_flight(benchmark::State& state, bool window, bool busy_core) {
     state.counters["frames_late"] = frames_late;  // presented after their display slot
     state.counters["fifo"] = r.fifo ? 1 : 0;
     state.counters["locked_kB"] = static_cast<double>(locked_memory_kb());
+    if (cab) {
+      const cab::CabStationView& v = cab->state();
+      state.counters["cab_cycle_us_mean"] = v.cycles > 0 ? v.cycle_total_ns * 1e-3 / static_cast<double>(v.cycles) : 0.0;
+      state.counters["cab_cycle_us_max"] = v.cycle_max_ns * 1e-3;
+      state.counters["cab_cycles"] = static_cast<double>(v.cycles);
+    }
   }
 }
 
 void BM_RealtimeNoWindow(benchmark::State& s) { run_flight(s, false, false); }
 void BM_RealtimeWindow(benchmark::State& s) { run_flight(s, true, false); }
 void BM_RealtimeWindowBusyCore(benchmark::State& s) { run_flight(s, true, true); }
+void BM_RealtimeCabNoWindow(benchmark::State& s) { run_flight(s, false, false, "cab_navion.toml"); }
+void BM_RealtimeCabWindow(benchmark::State& s) { run_flight(s, true, false, "cab_navion.toml"); }
 BENCHMARK(BM_RealtimeNoWindow)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_RealtimeWindow)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_RealtimeWindowBusyCore)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_RealtimeCabNoWindow)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_RealtimeCabWindow)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 }  // namespace pheagle

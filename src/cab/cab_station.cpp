@@ -84,6 +84,7 @@ void CabStation::write_outputs(double t_s) {
   write_ns_ = ns_since(start);
   ++state_.cycles;  // a step's cycle ends with its writes
   state_.cycle_ns = read_ns_ + write_ns_;
+  state_.cycle_total_ns += state_.cycle_ns;
   if (state_.cycle_ns > state_.cycle_max_ns) state_.cycle_max_ns = state_.cycle_ns;
 }
 

@@ -71,6 +71,7 @@ struct CabStationView {
   bool remote = false;               // through an I/O node
   double cycle_ns = 0;               // the last cycle's cost
   double cycle_max_ns = 0;           // the largest since start
+  double cycle_total_ns = 0;         // all cycles' cost (mean = total / cycles)
   double round_trip_s = 0;           // node only: the last reply's round trip
 };
 

@@ -14,7 +14,8 @@ std::vector<std::string> cab_page_lines(const cab::CabDefinition& cab, const cab
   std::vector<std::string> out;
   out.push_back(fmt::format("{}: {}{}", cab.name, v.remote ? "through an I/O node" : "cards in this process",
                             v.fault ? "   FAULT: inceptors held" : ""));
-  out.push_back(fmt::format("cab cycle {:.1f} us (max {:.1f} us) of the step, {} cycles", v.cycle_ns * 1e-3,
+  out.push_back(fmt::format("cab cycle {:.1f} us (mean {:.1f}, max {:.1f}) inside the step, {} cycles",
+                            v.cycle_ns * 1e-3, v.cycles > 0 ? v.cycle_total_ns * 1e-3 / static_cast<double>(v.cycles) : 0.0,
                             v.cycle_max_ns * 1e-3, v.cycles));
   if (v.remote)
     out.push_back(fmt::format("A/D faults {}  datagrams dropped {}  round trip {:.0f} us", v.ad_faults, v.link_dropped,
