@@ -34,7 +34,12 @@ CabStation::CabStation(std::shared_ptr<const CabDefinition> cab, const CabStatio
   gauge_outputs(*cab_, gauges_, state_.da_V);
 }
 
-CabStation::~CabStation() = default;
+CabStation::~CabStation() {
+  // A station that ends leaves no stick force on its cards: the last write
+  // holds the gauges and puts every force channel at 0 V (a node does the
+  // same by itself after its timeout).
+  if (cycle_) cycle_->write_outputs(gauges_);
+}
 
 void CabStation::write_forces(const SafeForces& forces) {
   // Stub until the force safety stage (issue 14) lands: the forces are
@@ -80,7 +85,7 @@ void CabStation::write_outputs(double t_s) {
     read_ns_ = ns_since(start);
   }
   const auto start = std::chrono::steady_clock::now();
-  write(t_s);
+  write();
   write_ns_ = ns_since(start);
   ++state_.cycles;  // a step's cycle ends with its writes
   state_.cycle_ns = read_ns_ + write_ns_;
@@ -108,7 +113,7 @@ void CabStation::scan(double t_s) {
   state_.ad_faults = s.ad_faults;
 }
 
-void CabStation::write(double) {
+void CabStation::write() {
   if (link_) {
     gauge_outputs(*cab_, gauges_, state_.da_V);
     link_->send_outputs(state_.da_V, monotonic_s());

@@ -104,7 +104,6 @@ class CabStation {
   // The last cycle, on the sim thread.
   const AdValues& ad_values() const;  // engineering, by ad_channels index
   bool fault() const { return state_.fault; }
-  bool has_cycled() const { return state_.cycles > 0; }
   const DaValues& da_volts() const { return state_.da_V; }
   const CabStationView& state() const { return state_; }
 
@@ -120,7 +119,7 @@ class CabStation {
   std::unique_ptr<AdReplay> replay_;
   DaValues gauges_{};
   void scan(double t_s);
-  void write(double t_s);
+  void write();
 
   bool reader_block_ = false, writer_block_ = false;
   std::optional<double> read_t_s_, written_t_s_;
