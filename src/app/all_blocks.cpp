@@ -11,6 +11,7 @@ void register_source_blocks(BlockRegistry& registry);        // sources/source_b
 void register_io_blocks(BlockRegistry& registry);            // io/io_blocks.cpp
 void register_feel_blocks(BlockRegistry& registry);          // feel/feel_blocks.cpp
 void register_net_blocks(BlockRegistry& registry);           // net/net_blocks.cpp
+void register_cab_blocks(BlockRegistry& registry);           // cab/cab_blocks.cpp
 
 const BlockRegistry& all_blocks() {
   static const BlockRegistry registry = [] {
@@ -22,6 +23,7 @@ const BlockRegistry& all_blocks() {
     register_io_blocks(r);
     register_feel_blocks(r);
     register_net_blocks(r);
+    register_cab_blocks(r);
     return r;
   }();
   return registry;

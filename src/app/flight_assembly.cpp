@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "app/cab_station_setup.h"
 #include "app/scenario_recording.h"
 #include "sim/output_path.h"
 
@@ -20,6 +21,7 @@ void assemble_flight(AssembledFlight& f, const std::string& file, const std::vec
   f.sim = std::make_unique<Simulation>(sc.diagram, sc.solver);
   f.sim->initialize();
   f.network = std::make_unique<net::NetworkChannels>(*f.sim);
+  f.cab = attach_cab_station(*f.sim, sc.cab, sc.dt_s);
   f.session = std::make_unique<FlightSession>(*f.sim, sc.vehicle, o.commands);
   f.session->set_stop_on_crash(sc.stop_below_ground);
   if (o.record && sc.record.enabled && !sc.record.columns.empty()) {

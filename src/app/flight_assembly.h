@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/flight_session.h"
+#include "cab/cab_station.h"
 #include "app/scenario.h"
 #include "io/switchable_recorder.h"
 #include "net/network_channels.h"
@@ -27,6 +28,8 @@ struct FlightAssemblyOptions {
 struct AssembledFlight {
   Scenario scenario;
   std::filesystem::path out;
+  // The cab station the cab blocks bind (app/cab_station_setup.h); null without cab blocks.
+  std::unique_ptr<cab::CabStation> cab;
   std::unique_ptr<Simulation> sim;
   // The sockets of the scenario's publishing blocks ([network.*]), bound to the run.
   std::unique_ptr<net::NetworkChannels> network;
