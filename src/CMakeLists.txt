@@ -8,7 +8,8 @@
 #   analysis  modes, fits, plots (-> sim, fdm)
 #   app       scenarios, flights, the block registry (-> all of the above)
 #   net       wire formats, geodesy, UDP (-> sim)
-#   cab       the cab's cards, channels, cab file, I/O node (-> sim, sources)
+#   safety    the one force safety stage, its outputs and watchdog (-> sim)
+#   cab       the cab's cards, channels, cab file, I/O node (-> sim, sources, safety)
 #   render    GL contexts, scene, views (-> sim)
 #   hud       symbology (-> render)
 #   view      frames: scene + HUD composed, off-screen runs (-> render, hud)
@@ -48,9 +49,13 @@ include(${PROJECT_SOURCE_DIR}/cmake/analysis_deps.cmake OPTIONAL)
 if(TARGET pheagle_analysis_deps)
   target_link_libraries(pheagle_analysis PUBLIC pheagle_analysis_deps)
 endif()
+# The force safety stage: the only way to a force output (docs/feel.md).
+pheagle_layer(pheagle_safety safety)
+target_link_libraries(pheagle_safety PUBLIC pheagle_sim)
+
 pheagle_layer(pheagle_app app)
 target_link_libraries(pheagle_app PUBLIC pheagle_sim pheagle_fdm pheagle_control pheagle_sources
-  pheagle_io pheagle_analysis)
+  pheagle_io pheagle_analysis pheagle_safety)
 
 # Wire formats (FGNetFDM, DIS, the visual channel, the instructor's JSON
 # lines), geodesy and UDP transport: only the framework's vehicle snapshot
@@ -63,13 +68,13 @@ target_link_libraries(pheagle_net PUBLIC pheagle_sim Eigen3::Eigen fmt::fmt Thre
 # file, the channel math and the I/O node transport (asio UDP).
 pheagle_layer(pheagle_cab cab)
 pkg_check_modules(COMEDILIB REQUIRED IMPORTED_TARGET comedilib)
-target_link_libraries(pheagle_cab PUBLIC pheagle_sim pheagle_sources PRIVATE PkgConfig::COMEDILIB)
+target_link_libraries(pheagle_cab PUBLIC pheagle_sim pheagle_sources pheagle_safety PRIVATE PkgConfig::COMEDILIB)
 # asio is header-only (libasio-dev), used without Boost.
 target_compile_definitions(pheagle_cab PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
 
 # Everything without a GL or window dependency, for tests and benchmarks.
 add_library(pheagle_core INTERFACE)
-target_link_libraries(pheagle_core INTERFACE pheagle_app pheagle_cab)
+target_link_libraries(pheagle_core INTERFACE pheagle_app pheagle_cab pheagle_safety)
 
 # GL context backends, scene, HUD, frames, instructor UI.
 include(${PROJECT_SOURCE_DIR}/cmake/render_deps.cmake OPTIONAL)

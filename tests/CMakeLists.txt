@@ -36,6 +36,7 @@ pheagle_area_tests(io)
 pheagle_area_tests(analysis)
 pheagle_area_tests(cli)
 pheagle_area_tests(cab)
+pheagle_area_tests(safety)
 if(TARGET cab_tests)
   target_link_libraries(cab_tests PRIVATE pheagle_cab)
   add_dependencies(cab_tests pheagle)  # the CLI tests run the executable

@@ -9,6 +9,7 @@ void register_linear_blocks(BlockRegistry& registry);        // fdm/linear_block
 void register_control_blocks(BlockRegistry& registry);       // control/control_blocks.cpp
 void register_source_blocks(BlockRegistry& registry);        // sources/source_blocks.cpp
 void register_io_blocks(BlockRegistry& registry);            // io/io_blocks.cpp
+void register_safety_blocks(BlockRegistry& registry);        // safety/safety_blocks.cpp
 
 const BlockRegistry& all_blocks() {
   static const BlockRegistry registry = [] {
@@ -18,6 +19,7 @@ const BlockRegistry& all_blocks() {
     register_control_blocks(r);
     register_source_blocks(r);
     register_io_blocks(r);
+    register_safety_blocks(r);
     return r;
   }();
   return registry;

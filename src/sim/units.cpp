@@ -35,6 +35,7 @@ constexpr std::array kUnits{
     UnitDef{"deg/s", "rate", kRadPerDeg},
     UnitDef{"Hz", "rate", 2.0 * 3.14159265358979323846},
     UnitDef{"lbf", "force", 1.0},
+    UnitDef{"lbf/s", "force rate", 1.0},  // the force safety stage's rate limit
     UnitDef{"N", "force", 0.2248089430997105},
     UnitDef{"slug", "mass", 1.0},
     UnitDef{"kg", "mass", 0.06852176585679176},
