@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "app/force_safety_binding.h"
 #include "app/scenario_recording.h"
 #include "sim/output_path.h"
 
@@ -20,6 +21,8 @@ void assemble_flight(AssembledFlight& f, const std::string& file, const std::vec
   f.sim = std::make_unique<Simulation>(sc.diagram, sc.solver);
   f.sim->initialize();
   f.session = std::make_unique<FlightSession>(*f.sim, sc.vehicle, o.commands);
+  f.forces = make_force_safety(*f.sim, /*wall_clock=*/true);  // the session sets batch or real time
+  f.session->set_force_safety(f.forces.get());
   if (o.record && sc.record.enabled && !sc.record.columns.empty()) {
     f.recorder = std::make_unique<SwitchableRecorder>(f.out / sc.record.file, recorded_signals(f.sim->diagram(), sc.record),
                                                       record_every_steps(sc.record, sc.dt_s, file), o.keep_existing_files,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/flight_session.h"
+#include "safety/force_safety.h"
 #include "app/scenario.h"
 #include "io/switchable_recorder.h"
 #include "sim/simulation.h"
@@ -26,6 +27,10 @@ struct FlightAssemblyOptions {
 struct AssembledFlight {
   Scenario scenario;
   std::filesystem::path out;
+  // The stick forces' one safety stage (null: no force_safety block), bound
+  // to the sim and the session; it outlives both. Outputs (haptic, the cab
+  // station) are the caller's to add before the session runs.
+  std::unique_ptr<safety::ForceSafety> forces;
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<FlightSession> session;
   // Controlled by the session's record commands; null when the scenario

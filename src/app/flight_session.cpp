@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "app/force_safety_binding.h"
 #include "fdm/rigid_body.h"
 #include "sim/input_error.h"
 #include "sim/realtime_pacer.h"
@@ -112,10 +113,35 @@ void FlightSession::apply(const Command& c) {
       case CommandKind::kRecordStart:
       case CommandKind::kRecordStop:
       case CommandKind::kRecordToggle: apply_recording(c); return;  // notes its own result
+      case CommandKind::kForcesOff:
+      case CommandKind::kForcesOn: break;  // the force safety's (tell_forces)
     }
+    tell_forces(c);
     note(c.describe(), false);
   } catch (const std::exception& e) {
     note(c.describe() + ": " + e.what(), true);
+  }
+}
+
+// What each command means to the stick forces (see the header).
+void FlightSession::tell_forces(const Command& c) {
+  if (!forces_) return;
+  using safety::StopCause;
+  switch (c.kind) {
+    case CommandKind::kPause: forces_->hold(StopCause::pause); break;
+    case CommandKind::kResume: forces_->release(StopCause::pause); break;
+    case CommandKind::kTogglePause:
+      if (stats_.paused) forces_->hold(StopCause::pause);
+      else forces_->release(StopCause::pause);
+      break;
+    case CommandKind::kReset:
+    case CommandKind::kRestore:
+      forces_->interrupt(StopCause::reset);
+      forces_->release(StopCause::crash);
+      break;
+    case CommandKind::kForcesOff: forces_->hold(StopCause::forces_off); break;
+    case CommandKind::kForcesOn: forces_->release(StopCause::forces_off); break;
+    default: break;
   }
 }
 
@@ -192,8 +218,10 @@ bool FlightSession::tick() {
   while (commands_.pop(&c)) apply(c);
   if (stop_requested_) return false;
   ++stats_.ticks;
+  bool stepped = false;
   if (!stats_.paused && !sim_.frozen()) {
     if (sim_.step()) {
+      stepped = true;
       ++stats_.steps;
       track_stick();
       for (auto* o : observers_) o->on_step(sim_);
@@ -201,6 +229,8 @@ bool FlightSession::tick() {
       check_crash();
     }
   }
+  // The stage runs in the force_safety block's update; without a step it ticks here.
+  if (forces_ && !stepped) forces_->tick_idle();
   stats_.frozen = sim_.frozen();
   stats_.sim_time_s = sim_.time_s();
   if (publisher_) publisher_(sim_, stats_);
@@ -213,6 +243,7 @@ void FlightSession::check_crash() {
   for (const double* f : crash_flags_) crashed |= *f != 0;
   if (crashed && !stats_.crashed) {
     stats_.paused = true;
+    if (forces_) forces_->hold(safety::StopCause::crash);
     const char* what = "CRASHED: paused; reset (R) or restore a snapshot";
     std::snprintf(stats_.message.data(), stats_.message.size(), "%s", what);
     spdlog::warn("{} (t = {:.2f} s)", what, sim_.time_s());
@@ -237,6 +268,25 @@ void FlightSession::record_timing(double step_us, double lateness_us) {
   }
 }
 
+// The loop has ended: go on stepping (recording) or, paused or frozen,
+// ticking until the forces are at zero.
+void FlightSession::wind_down_forces(RealtimePacer* pacer, const std::atomic<int>& stop) {
+  if (!forces_) return;
+  ForceWindDown wd(*forces_);
+  wd.begin(stop.load(std::memory_order_relaxed), sim_.frozen());
+  while (wd.more()) {
+    if (!stats_.paused && !sim_.frozen() && sim_.step()) {
+      ++stats_.steps;
+      for (auto* ob : observers_) ob->on_step(sim_);
+    } else {
+      wd.idle();
+    }
+    if (pacer) pacer->wait(stats_.time_scale);
+  }
+  stats_.frozen = sim_.frozen();
+  stats_.sim_time_s = sim_.time_s();
+}
+
 FlightStats FlightSession::run(const FlightRunOptions& o, const std::atomic<int>& stop) {
   const double dt = sim_.dt_s();
   std::optional<RealtimePacer> pacer;
@@ -246,6 +296,10 @@ FlightStats FlightSession::run(const FlightRunOptions& o, const std::atomic<int>
   }
   const long first_step = sim_.step_index();
   const std::int64_t start_ns = monotonic_ns();
+  if (forces_) {
+    forces_->set_wall_clock(o.realtime);
+    forces_->start_watchdog();
+  }
   if (pacer) pacer->start();
   window_wall_start_s_ = static_cast<double>(start_ns) * 1e-9;
   stats_.started_at_s = window_wall_start_s_;
@@ -267,6 +321,11 @@ FlightStats FlightSession::run(const FlightRunOptions& o, const std::atomic<int>
       lateness_us = p.lateness_us;
       stats_.drift_ms = p.drift_ms;
       if (p.overrun) stats_.last_overrun_at_s = sim_.time_s();
+      overrun_streak_ = p.overrun ? overrun_streak_ + 1 : 0;
+      if (forces_ && overrun_streak_ >= kOverrunStreak) {
+        forces_->interrupt(safety::StopCause::overruns);
+        overrun_streak_ = 0;
+      }
       stats_.overruns = pacer->overruns();
       stats_.resyncs = pacer->resyncs();
     }
@@ -281,6 +340,7 @@ FlightStats FlightSession::run(const FlightRunOptions& o, const std::atomic<int>
       window_ticks_ = 0;
     }
   }
+  wind_down_forces(pacer ? &*pacer : nullptr, stop);
   pacer.reset();  // back to SCHED_OTHER before the observers close files
   for (auto* ob : observers_) ob->on_finish(sim_);
   note_recording();

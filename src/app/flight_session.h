@@ -17,6 +17,15 @@
 // when a contact point is driven through the ground) pauses the flight and
 // says so: the instructor resets or restores a snapshot, as in a cab.
 //
+// Stick forces (safety/force_safety.h, when the scenario has a force_safety
+// block): the session tells the one safety stage what happens to the flight.
+// Pause, a crash and kForcesOff hold the forces at zero until resume, reset
+// and kForcesOn; reset and restore ramp them out and in again; so does a
+// streak of kOverrunStreak late ticks. When the sim does not step (paused,
+// crashed, frozen) the stage still ticks, so its ramps go on. When the loop
+// ends (duration, kStop, a signal, a freeze) the flight goes on stepping and
+// recording until the forces are at zero (app/force_safety_binding.h).
+//
 // A time-scale change takes effect from the next deadline. Reset restores the
 // state saved at construction (the trimmed start); parameters changed live
 // keep their values until a kResetParams command puts back the load-time ones.
@@ -40,8 +49,11 @@
 #include "sim/lateness_histogram.h"
 #include "sim/recording_control.h"
 #include "sim/simulation.h"
+#include "safety/force_safety.h"
 
 namespace pheagle {
+
+class RealtimePacer;
 
 struct FlightStats {
   long ticks = 0, steps = 0;
@@ -105,6 +117,9 @@ class FlightSession {
   // block to `joystick` and of any other block to `keyboard` (either may be
   // null); returns how many were bound.
   int bind_inceptors(InceptorChannel* joystick, InceptorChannel* keyboard);
+  // The process's force safety, bound to the diagram (must outlive the session).
+  void set_force_safety(safety::ForceSafety* forces) { forces_ = forces; }
+  static constexpr int kOverrunStreak = 3;
 
   // One tick without pacing (tests, batch): false once the state froze or a
   // kStop arrived.
@@ -131,6 +146,8 @@ class FlightSession {
   void record_timing(double step_us, double lateness_us);
   void track_stick();
   void note_recording();
+  void tell_forces(const Command& c);
+  void wind_down_forces(RealtimePacer* pacer, const std::atomic<int>& stop);
 
   Simulation& sim_;
   std::string vehicle_;
@@ -147,6 +164,8 @@ class FlightSession {
   CommandQueue& commands_;
   std::vector<StepObserver*> observers_;
   RecordingControl* recording_ = nullptr;
+  safety::ForceSafety* forces_ = nullptr;
+  int overrun_streak_ = 0;
   Publisher publisher_;
   FlightStats stats_;
   bool stop_requested_ = false;

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
+#include <optional>
 #include <spdlog/spdlog.h>
 
+#include "app/force_safety_binding.h"
 #include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "io/csv_recorder.h"
@@ -81,6 +83,15 @@ int run_scenario(const RunArgs& a) {
 
   Simulation sim(std::move(sc.diagram), sc.solver);
   sim.initialize();
+  // Stick forces: the one safety stage, its watchdog, and the ramp to zero
+  // after the last step (recorded) whatever ended the run.
+  const bool realtime = a.realtime || sc.realtime;
+  std::unique_ptr<safety::ForceSafety> forces = make_force_safety(sim, realtime);
+  std::optional<ForceWindDown> forces_wind_down;
+  if (forces) {
+    forces->start_watchdog();
+    forces_wind_down.emplace(*forces);
+  }
 
   std::vector<StepObserver*> observers;
   std::unique_ptr<CsvRecorder> recorder;
@@ -125,7 +136,8 @@ int run_scenario(const RunArgs& a) {
   install_stop_handlers();
   RunOptions opt;
   opt.duration_s = sc.duration_s;
-  opt.realtime = a.realtime || sc.realtime;
+  opt.realtime = realtime;
+  if (forces_wind_down) opt.wind_down = &*forces_wind_down;
   opt.time_scale = sc.time_scale;
   opt.progress = !a.quiet && isatty(STDOUT_FILENO) && !opt.realtime;
   if (!a.quiet) spdlog::info("{}: {} s at dt {} s ({}){}", sc.title, sc.duration_s, sc.dt_s, to_string(sc.solver), opt.realtime ? ", real time" : "");

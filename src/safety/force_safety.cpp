@@ -11,6 +11,10 @@ namespace pheagle::safety {
 ForceSafety::ForceSafety(const ForceLimits& limits, double dt_s, bool wall_clock, double watchdog_timeout_s)
     : stage_(limits), outputs_(watchdog_timeout_s), dt_s_(dt_s), wall_clock_(wall_clock) {}
 
+ForceSafety::~ForceSafety() {
+  if (!stage_.output().is_zero()) ramp_to_zero(StopCause::exception);
+}
+
 double ForceSafety::next_dt_s() {
   if (!wall_clock_) return dt_s_;
   const std::int64_t now = monotonic_ns();

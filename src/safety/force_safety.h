@@ -26,7 +26,14 @@ class ForceSafety {
   ForceSafety(const ForceLimits& limits, double dt_s, bool wall_clock,
               double watchdog_timeout_s = kWatchdogTimeoutS);
 
+  // An exit without a ramp (an exception unwinding past the flight) ramps
+  // here; then the outputs write zero. The sinks must outlive this object.
+  ~ForceSafety();
+  ForceSafety(const ForceSafety&) = delete;
+  ForceSafety& operator=(const ForceSafety&) = delete;
+
   void add_sink(ForceSink* sink) { outputs_.add_sink(sink); }
+  void set_wall_clock(bool wall_clock) { wall_clock_ = wall_clock; }
   void start_watchdog() { outputs_.start_watchdog(); }
 
   const SafeForces& step(const AxisValues& command_lbf);
@@ -48,7 +55,7 @@ class ForceSafety {
   ForceSafetyStage stage_;
   ForceOutputs outputs_;
   const double dt_s_;
-  const bool wall_clock_;
+  bool wall_clock_;
   std::int64_t last_ns_ = 0;
   AxisValues last_command_lbf_{};
 };

@@ -71,6 +71,8 @@ std::string Command::describe() const {
     case CommandKind::kReposition: return fmt::format("reposition alt {:g} ft, vt {:g} ft/s, heading {:g} rad", alt_ft, vt_fps, heading_rad);
     case CommandKind::kTimeScale: return fmt::format("time scale {:g}", time_scale);
     case CommandKind::kStop: return "stop";
+    case CommandKind::kForcesOff: return "forces off";
+    case CommandKind::kForcesOn: return "forces on";
   }
   return "?";
 }

@@ -2,7 +2,8 @@
 // Instructor commands, handed from the UI thread to the sim thread and
 // applied between steps (never inside one): pause, resume, reset to the
 // initial condition, snapshot and restore, a live parameter change,
-// parameter reset, reposition, time scale, recorder start/stop, stop.
+// parameter reset, reposition, time scale, recorder start/stop, stop,
+// stick forces off and on.
 //
 // The queue is a fixed-capacity ring with one consumer, the sim thread,
 // whose pop() never locks or waits. Producers (the window thread, the flight
@@ -25,7 +26,8 @@ namespace pheagle {
 enum class CommandKind {
   kPause, kResume, kTogglePause, kReset, kSnapshot, kRestore,
   kSetParam, kResetParams, kReposition, kTimeScale, kStop,
-  kRecordStart, kRecordStop, kRecordToggle
+  kRecordStart, kRecordStop, kRecordToggle,
+  kForcesOff, kForcesOn  // stick forces ramp to zero and stay there / ramp in again
 };
 
 struct Command {

@@ -45,6 +45,25 @@ class ProgressBar {
   Clock::time_point last_{};
 };
 
+// The steps after the loop (sim/wind_down.h): stepped, recorded and paced
+// like the others; a frozen run only ticks.
+void wind_down(Simulation& sim, std::span<StepObserver* const> observers, const RunOptions& options,
+               RealtimePacer* pacer, RunReport& r) {
+  options.wind_down->begin(r.stopped_by_signal, r.frozen);
+  while (options.wind_down->more()) {
+    if (!r.frozen && sim.step()) {
+      for (auto* o : observers) o->on_step(sim);
+    } else {
+      if (!r.frozen) {
+        r.frozen = true;
+        r.frozen_reason = sim.frozen_reason();
+      }
+      options.wind_down->idle();
+    }
+    if (pacer) pacer->wait(options.time_scale);
+  }
+}
+
 }  // namespace
 
 RunReport run_simulation(Simulation& sim, std::span<StepObserver* const> observers,
@@ -84,6 +103,7 @@ RunReport run_simulation(Simulation& sim, std::span<StepObserver* const> observe
       bar.update(sim.time_s());
     }
   }
+  if (options.wind_down) wind_down(sim, observers, options, pacer ? &*pacer : nullptr, r);
   const std::int64_t end_ns = monotonic_ns();
   if (options.progress && !options.realtime) bar.done(sim.time_s());
   if (pacer) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/simulation.h"
+#include "sim/wind_down.h"
 
 namespace pheagle {
 
@@ -30,6 +31,9 @@ struct RunOptions {
   double time_scale = 1;     // real time only: 2 = twice as fast as the wall clock
   bool progress = false;     // a progress bar on stderr (batch)
   bool try_fifo = true;      // real time: ask for SCHED_FIFO, warn when refused
+  // After the loop: extra steps, recorded and paced, while it wants them
+  // (the force ramp to zero, sim/wind_down.h); null = none.
+  WindDown* wind_down = nullptr;
 };
 
 struct RunReport {
