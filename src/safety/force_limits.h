@@ -1,8 +1,9 @@
 #pragma once
 // The numbers the force safety stage enforces, per axis (pitch, roll, yaw).
 // Defaults: the thesis's maximum forces (50 / 25 / 100 lbf), a rate limit
-// that lets each axis go from its maximum to zero in the 100 ms ramp-out
-// (500 / 250 / 1000 lbf/s), ramp-out 0.1 s, ramp-in 1 s.
+// that lets each axis go from its maximum to zero in 50 ms (1000 / 500 /
+// 2000 lbf/s), ramp-out 80 ms (so a cause noticed at the next 100 Hz tick
+// still has the force at zero within 100 ms of it), ramp-in 1 s.
 #include <string>
 
 #include "safety/safe_forces.h"
@@ -13,8 +14,8 @@ inline constexpr double kMaxRampOutS = 0.100;  // issue 14: zero within 100 ms o
 
 struct ForceLimits {
   AxisValues max_force_lbf{50, 25, 100};
-  AxisValues rate_limit_lbf_per_s{500, 250, 1000};
-  double ramp_out_s = 0.100;  // <= kMaxRampOutS
+  AxisValues rate_limit_lbf_per_s{1000, 500, 2000};
+  double ramp_out_s = 0.080;  // <= kMaxRampOutS
   double ramp_in_s = 1.0;
 };
 
