@@ -18,8 +18,9 @@ ForceSafety::~ForceSafety() {
 double ForceSafety::next_dt_s() {
   if (!wall_clock_) return dt_s_;
   const std::int64_t now = monotonic_ns();
-  // The first step of a flight starts the ramp-in clock.
-  const double dt = last_ns_ == 0 ? dt_s_ : static_cast<double>(now - last_ns_) * 1e-9;
+  // The first step of a flight (or after a watchdog trip) starts the clock:
+  // no time has passed yet, so it writes zero and the ramp-in starts there.
+  const double dt = last_ns_ == 0 ? 0.0 : static_cast<double>(now - last_ns_) * 1e-9;
   last_ns_ = now;
   return dt;
 }

@@ -42,8 +42,9 @@ TEST(ForceWatchdog, ZeroesTheOutputs50msAfterTheLastCommand) {
   RecordProperty("zero_after_ms", std::to_string(zero_after_ms));
 
   // The loop comes back: no step back to the old force, a ramp-in from zero.
-  const SafeForces& f = s.step({40, 0, 0});
-  EXPECT_NEAR(f.force_lbf(ForceAxis::pitch), 40.0 * 0.01, 1e-12);  // g = dt/1 s at the restart
+  EXPECT_EQ(s.step({40, 0, 0}).force_lbf(ForceAxis::pitch), 0.0);  // the restart's clock starts here
+  std::this_thread::sleep_for(10ms);
+  EXPECT_LE(s.step({40, 0, 0}).force_lbf(ForceAxis::pitch), 40.0 * 0.02);  // g = dt / 1 s
 }
 
 TEST(ForceWatchdog, NeverTripsWhileCommandsCome) {
