@@ -4,7 +4,7 @@
 # HUD including the frame composer) fails to compile instead of creeping in.
 #
 #   sim       the framework: blocks, contexts, diagrams, solvers, executive
-#   fdm, control, sources, io    block families and their models (-> sim)
+#   fdm, control, sources, io    block families and their models (-> sim; io -> safety too)
 #   analysis  modes, fits, plots (-> sim, fdm)
 #   app       scenarios, flights, the block registry (-> all of the above)
 #   net       wire formats, geodesy, UDP (-> sim)
@@ -40,19 +40,19 @@ pheagle_layer(pheagle_control control)
 target_link_libraries(pheagle_control PUBLIC pheagle_sim)
 pheagle_layer(pheagle_sources sources)
 target_link_libraries(pheagle_sources PUBLIC pheagle_sim)
+# The force safety stage: the only way to a force output (docs/feel.md).
+pheagle_layer(pheagle_safety safety)
+target_link_libraries(pheagle_safety PUBLIC pheagle_sim)
+
 # Inceptors read SDL's joystick and event APIs, which need no window.
 pheagle_layer(pheagle_io io)
-target_link_libraries(pheagle_io PUBLIC pheagle_sim PkgConfig::PHEAGLE_SDL2_CORE)
+target_link_libraries(pheagle_io PUBLIC pheagle_sim pheagle_safety PkgConfig::PHEAGLE_SDL2_CORE)
 pheagle_layer(pheagle_analysis analysis)
 target_link_libraries(pheagle_analysis PUBLIC pheagle_sim pheagle_fdm)
 include(${PROJECT_SOURCE_DIR}/cmake/analysis_deps.cmake OPTIONAL)
 if(TARGET pheagle_analysis_deps)
   target_link_libraries(pheagle_analysis PUBLIC pheagle_analysis_deps)
 endif()
-# The force safety stage: the only way to a force output (docs/feel.md).
-pheagle_layer(pheagle_safety safety)
-target_link_libraries(pheagle_safety PUBLIC pheagle_sim)
-
 pheagle_layer(pheagle_app app)
 target_link_libraries(pheagle_app PUBLIC pheagle_sim pheagle_fdm pheagle_control pheagle_sources
   pheagle_io pheagle_analysis pheagle_safety)

@@ -231,6 +231,13 @@ bool FlightSession::tick() {
   }
   // The stage runs in the force_safety block's update; without a step it ticks here.
   if (forces_ && !stepped) forces_->tick_idle();
+  if (forces_) {
+    stats_.has_forces = true;
+    stats_.force_lbf = forces_->output().force_lbf();
+    stats_.force_stop_causes = forces_->stage().active_causes();
+    stats_.forces_off = (forces_->stage().held_causes() & safety::bit(safety::StopCause::forces_off)) != 0;
+    stats_.force_watchdog_trips = forces_->watchdog_trips();
+  }
   stats_.frozen = sim_.frozen();
   stats_.sim_time_s = sim_.time_s();
   if (publisher_) publisher_(sim_, stats_);

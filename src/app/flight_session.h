@@ -85,6 +85,11 @@ struct FlightStats {
   // just before a tick (ui/input_poll_schedule.h).
   std::int64_t tick_due_ns = 0, tick_period_ns = 0;
   std::array<char, 160> message{};  // the last command's result ("" = none)
+  // Stick forces (a force_safety block): what reaches the outputs, and why zero.
+  bool has_forces = false, forces_off = false;
+  std::array<double, 3> force_lbf{};  // pitch, roll, yaw
+  std::uint32_t force_stop_causes = 0;  // safety/stop_cause.h bits
+  long force_watchdog_trips = 0;
 };
 
 struct FlightRunOptions {

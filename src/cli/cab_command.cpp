@@ -35,7 +35,8 @@ using namespace pheagle::cab;
 constexpr const char* kForceWarning =
     "Force outputs: held at 0 V here. A card driven from inside a process keeps its last voltage "
     "when that process dies, so force outputs belong behind the I/O node (`pheagle io-node`, which "
-    "zeroes them when the sim falls silent) or a hardware watchdog.";
+    "zeroes them when the sim falls silent) or a hardware watchdog. The safety stage's watchdog "
+    "thread zeroes them when the sim hangs, but nothing inside a killed process can.";
 
 struct CabArgs {
   std::string cab_file;

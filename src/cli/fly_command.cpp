@@ -16,6 +16,7 @@
 #include "app/flight_assembly.h"
 #include "cli/data_file_option.h"
 #include "cli/subcommands.h"
+#include "io/haptic_force_sink.h"
 #include "io/joystick_source.h"
 #include "sim/data_dir.h"
 #include "sim/exit_codes.h"
@@ -113,8 +114,14 @@ int fly(const FlyArgs& a) {
                              : std::filesystem::path(a.out_dir);
   fo.out_named_by = a.out_dir.empty() ? "the default output folder" : "--out";
   fo.record = !a.no_record;
+  HapticOpenResult haptic;  // outlives the flight's safety stage
   AssembledFlight flight;
   assemble_flight(flight, file, a.sets, fo);
+  if (flight.forces) {  // stick forces: on the desktop, a force-feedback joystick through the same stage
+    haptic = open_first_haptic();
+    spdlog::info("{}", haptic.message);
+    if (haptic.sink) flight.forces->add_sink(haptic.sink.get());
+  }
   const Scenario& sc = flight.scenario;
   const std::filesystem::path& out = flight.out;
   Simulation& sim = *flight.sim;

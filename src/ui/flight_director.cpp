@@ -42,6 +42,13 @@ std::unique_ptr<FlightDirector::Flight> FlightDirector::prepare(const FlightRequ
   o.keep_existing_files = index > 0;  // flights after the first keep the files earlier flights wrote
   o.commands = &commands_;
   assemble_flight(*f, r.file, r.overrides, o);
+  if (f->forces) {  // stick forces: on the desktop, a force-feedback joystick through the same stage
+    if (!haptic_) {
+      haptic_ = open_first_haptic();
+      spdlog::info("{}", haptic_->message);
+    }
+    if (haptic_->sink) f->forces->add_sink(haptic_->sink.get());
+  }
   const Scenario& sc = f->scenario;
   f->chart_names = opt_.charts;
   if (f->chart_names.empty()) {

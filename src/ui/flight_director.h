@@ -18,10 +18,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/flight_session.h"
+#include "io/haptic_force_sink.h"
 #include "ui/fly_window.h"
 
 namespace pheagle {
@@ -70,6 +72,9 @@ class FlightDirector {
 
   DirectorOptions opt_;
   CommandQueue commands_;
+  // The desktop's force-feedback device, opened for the first flight with a
+  // force_safety block; outlives every flight's safety stage.
+  std::optional<HapticOpenResult> haptic_;
   std::unique_ptr<FlyWindow> owned_window_;
   std::atomic<FlyWindow*> window_{nullptr};
   std::atomic<int> flights_started_{0};

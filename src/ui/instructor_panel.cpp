@@ -128,6 +128,13 @@ void InstructorPanel::draw(const FlyFrame& f, const PanelStatus& st) {
     if (ImGui::Button(s.paused ? "Resume" : "Pause")) push(Command::simple(CommandKind::kTogglePause));
     ImGui::SameLine();
     if (ImGui::Button("Reset to start")) push(Command::simple(CommandKind::kReset));
+    if (s.has_forces) {  // the one safety stage's state (docs/feel.md, Safety)
+      ImGui::SameLine();
+      if (ImGui::Button(s.forces_off ? "Forces on" : "Forces off"))
+        push(Command::simple(s.forces_off ? CommandKind::kForcesOn : CommandKind::kForcesOff));
+      ImGui::Text("stick forces %.1f / %.1f / %.1f lbf%s%s", s.force_lbf[0], s.force_lbf[1], s.force_lbf[2],
+                  s.force_stop_causes ? "  (held at zero)" : "", s.force_watchdog_trips ? "  WATCHDOG TRIPPED" : "");
+    }
     for (int i = 0; i < 4; ++i) {
       ImGui::PushID(i);
       if (ImGui::Button(fmt::format("Save {}", i + 1).c_str())) push(Command::snapshot(i));

@@ -37,6 +37,7 @@ TEST(CabCli, CheckScansEveryChannelAndWarnsAboutForces) {
   EXPECT_NE(r.output.find("left_rpm                  left_rpm_pct                      0    5.0000  65535"), std::string::npos);
   EXPECT_NE(r.output.find("Faults: 0 of 16"), std::string::npos);
   EXPECT_NE(r.output.find("force outputs belong behind the I/O node"), std::string::npos);
+  EXPECT_NE(r.output.find("nothing inside a killed process can"), std::string::npos);
 }
 
 TEST(CabCli, CheckWithADeadCardExitsOne) {

@@ -34,6 +34,7 @@ class VirtualStick {
   VirtualStick(const VirtualStick&) = delete;
   VirtualStick& operator=(const VirtualStick&) = delete;
 
+  SDL_Joystick* joystick() const { return js_; }
   void axis(int a, Sint16 v) { SDL_JoystickSetVirtualAxis(js_, a, v); }
   void button(int b, bool down) { SDL_JoystickSetVirtualButton(js_, b, down ? 1 : 0); }
   std::string guid() const {
