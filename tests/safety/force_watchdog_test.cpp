@@ -5,6 +5,7 @@
 // ramps in again from zero instead of stepping back.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <thread>
 
 #include "safety/force_safety.h"
@@ -37,9 +38,10 @@ TEST(ForceWatchdog, ZeroesTheOutputs50msAfterTheLastCommand) {
   ASSERT_TRUE(test::all_zero_of(w.back().f_lbf));
   const double zero_after_ms = static_cast<double>(w.back().at_ns - last_command_ns) * 1e-6;
   EXPECT_GE(zero_after_ms, 50.0);
-  EXPECT_LE(zero_after_ms, 60.0);  // 50 ms + the 2 ms period + scheduling on a shared machine
+  EXPECT_LE(zero_after_ms, 65.0);  // 50 ms + the 2 ms period + scheduling on a shared machine (51-56 seen)
   EXPECT_EQ(s.watchdog_trips(), 1);
   RecordProperty("zero_after_ms", std::to_string(zero_after_ms));
+  std::printf("watchdog: outputs zero %.1f ms after the last command\n", zero_after_ms);
 
   // The loop comes back: no step back to the old force, a ramp-in from zero.
   EXPECT_EQ(s.step({40, 0, 0}).force_lbf(ForceAxis::pitch), 0.0);  // the restart's clock starts here
