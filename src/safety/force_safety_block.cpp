@@ -96,7 +96,7 @@ BlockType force_safety_block_type() {
   return BlockType{"force_safety", "io",
                    "the one force safety stage: limit, rate limit, ramp to zero within 100 ms on every stop cause, "
                    "1 s ramp-in; the only way to a stick force output",
-                   kEquations, "max_force_lbf = [50, 25, 100]\nramp_out_s = 0.08\n",
+                   kEquations, "max_force_lbf = [50, 25, 100]\nramp_out_s = 0.06\n",
                    [](const std::string& name, const Config& p, const LoadContext&) {
                      return std::make_unique<ForceSafetyBlock>(name, read_limits(p));
                    }};

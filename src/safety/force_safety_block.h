@@ -15,7 +15,7 @@
 //                            (safety/stop_cause.h; 0 = none)
 //   Parameters (not tunable: limits are set before a flight, never in it):
 //     max_force_lbf (3, lbf) 50, 25, 100     rate_limit_lbf_per_s (3) 1000, 500, 2000
-//     ramp_out_s 0.08 (<= 0.1)               ramp_in_s 1.0
+//     ramp_out_s 0.06 (<= 0.1)               ramp_in_s 1.0
 //   Host binding "force_safety": the process's safety::ForceSafety, bound by
 //   the flight (app/force_safety_binding.h); its step() runs in this block's
 //   update, once a sim step. Unbound (trim, linearization, a scratch

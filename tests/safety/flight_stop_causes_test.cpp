@@ -191,7 +191,7 @@ TEST(FlightStopCauses, AStreakOfOverrunsRampsOut) {
   const double ms = rf.wait_zero(t0);
   report("overruns", ms);
   EXPECT_GE(ms, 0);
-  // Three late ticks (25 ms each) are the cause; then the 80 ms ramp.
+  // Three late ticks (25 ms each) are the cause; then the 60 ms ramp.
   EXPECT_LE(ms, 3 * 25.0 + 100.0);
   EXPECT_LE(rf.worst_rate_fraction(), 1.0);
 }

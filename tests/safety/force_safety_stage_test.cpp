@@ -70,8 +70,8 @@ TEST(ForceSafetyStage, RateLimitsAStepCommand) {
 
 class EveryStopCause : public ::testing::TestWithParam<StopCause> {};
 
-// From full force on every axis, the cause: zero within ramp_out_s = 0.08 s
-// (8 steps), linear (f0 (1 - t/0.08)), within the rate limit; then, once the
+// From full force on every axis, the cause: zero within ramp_out_s = 0.06 s
+// (6 steps), linear (f0 (1 - t/0.06)), within the rate limit; then, once the
 // cause is gone, a ramp-in from zero again.
 TEST_P(EveryStopCause, RampsToZeroWithin100msAndRampsBackIn) {
   const StopCause cause = GetParam();
@@ -82,11 +82,11 @@ TEST_P(EveryStopCause, RampsToZeroWithin100msAndRampsBackIn) {
   ASSERT_EQ(tr.back().f_lbf, full);
   s.hold(cause);
   run(s, full, 15, tr);
-  EXPECT_NEAR(tr[120].f_lbf[0], 43.75, 1e-9);  // 50 (1 - 0.01/0.08)
-  EXPECT_NEAR(tr[123].f_lbf[2], 50.0, 1e-9);   // 100 (1 - 0.04/0.08)
-  EXPECT_FALSE(test::all_zero(tr[126].f_lbf));
-  EXPECT_TRUE(test::all_zero(tr[127].f_lbf)) << "zero at 0.08 s after " << to_string(cause);
-  for (std::size_t k = 127; k < tr.size(); ++k) EXPECT_TRUE(test::all_zero(tr[k].f_lbf));
+  EXPECT_NEAR(tr[120].f_lbf[0], 50.0 * 5 / 6, 1e-9);  // 50 (1 - 0.01/0.06)
+  EXPECT_NEAR(tr[122].f_lbf[2], 50.0, 1e-9);          // 100 (1 - 0.03/0.06)
+  EXPECT_FALSE(test::all_zero(tr[124].f_lbf));
+  EXPECT_TRUE(test::all_zero(tr[125].f_lbf)) << "zero at 0.06 s after " << to_string(cause);
+  for (std::size_t k = 125; k < tr.size(); ++k) EXPECT_TRUE(test::all_zero(tr[k].f_lbf));
   EXPECT_NE(s.active_causes() & bit(cause), 0u);
   EXPECT_EQ(s.last_ramp_out_causes(), bit(cause));
   s.release(cause);
@@ -110,7 +110,7 @@ TEST(ForceSafetyStage, AMomentaryCauseRampsOutThenBackInByItself) {
   std::vector<TracePoint> tr;
   run(s, {30, 0, 0}, 120, tr);
   s.interrupt(StopCause::reset);
-  run(s, {30, 0, 0}, 8, tr);
+  run(s, {30, 0, 0}, 6, tr);
   EXPECT_TRUE(test::all_zero(tr.back().f_lbf));
   run(s, {30, 0, 0}, 1, tr);
   EXPECT_NEAR(tr.back().f_lbf[0], 0.3, 1e-12);  // ramping in again
@@ -144,9 +144,9 @@ TEST(ForceLimits, RefusesARampOutOver100msAndARateLimitThatCannotKeepIt) {
   slow.ramp_out_s = 0.2;
   EXPECT_NE(force_limits_problem(slow).find("ramp_out_s = 0.2 s: expected > 0 and <= 0.1 s"), std::string::npos);
   ForceLimits rate;
-  rate.rate_limit_lbf_per_s[0] = 500;  // 50 lbf / 0.08 s = 625 lbf/s needed
+  rate.rate_limit_lbf_per_s[0] = 500;  // 50 lbf / 0.06 s = 833.3 lbf/s needed
   EXPECT_NE(force_limits_problem(rate).find("rate_limit_lbf_per_s[0] = 500 lbf/s cannot take 50 lbf to zero in "
-                                            "ramp_out_s = 0.08 s: expected at least 625 lbf/s"),
+                                            "ramp_out_s = 0.06 s: expected at least 833.333 lbf/s"),
             std::string::npos)
       << force_limits_problem(rate);
   ForceLimits zero_max;

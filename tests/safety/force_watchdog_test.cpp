@@ -81,7 +81,7 @@ TEST(ForceSafety, RampToZeroOnAnExitPathTakesAtMostTheRampTime) {
   s.ramp_to_zero(StopCause::exception);
   const double took_ms = static_cast<double>(monotonic_ns() - t0) * 1e-6;
   EXPECT_TRUE(s.output().is_zero());
-  EXPECT_LE(took_ms, 100.0);  // ramp_out_s = 80 ms: 8 sleeps of 10 ms plus scheduling
+  EXPECT_LE(took_ms, 100.0);  // ramp_out_s = 60 ms: 6 sleeps of 10 ms plus scheduling
   EXPECT_TRUE(test::all_zero_of(sink.writes().back().f_lbf));
 }
 
