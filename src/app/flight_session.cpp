@@ -305,7 +305,9 @@ FlightStats FlightSession::run(const FlightRunOptions& o, const std::atomic<int>
   const std::int64_t start_ns = monotonic_ns();
   if (forces_) {
     forces_->set_wall_clock(o.realtime);
-    forces_->start_watchdog();
+    // Real time only: in batch a slow step (a rendered frame) would trip it
+    // and make the recorded forces depend on the machine's speed.
+    if (o.realtime) forces_->start_watchdog();
   }
   if (pacer) pacer->start();
   window_wall_start_s_ = static_cast<double>(start_ns) * 1e-9;

@@ -89,7 +89,9 @@ int run_scenario(const RunArgs& a) {
   std::unique_ptr<safety::ForceSafety> forces = make_force_safety(sim, realtime);
   std::optional<ForceWindDown> forces_wind_down;
   if (forces) {
-    forces->start_watchdog();
+    // Real time only: a batch run's recorded forces must not depend on how
+    // fast the machine steps (a rendered frame can take over 50 ms).
+    if (realtime) forces->start_watchdog();
     forces_wind_down.emplace(*forces);
   }
 
