@@ -4,12 +4,14 @@
 # HUD including the frame composer) fails to compile instead of creeping in.
 #
 #   sim       the framework: blocks, contexts, diagrams, solvers, executive
-#   fdm, control, sources, io    block families and their models (-> sim)
+#   fdm, control, sources, io    block families and their models (-> sim; io -> safety too)
 #   feel      stick force feel, cueing, the simulated stick (-> sim)
 #   analysis  modes, fits, plots (-> sim, fdm)
 #   net       wire formats, geodesy, UDP, the publishing blocks (-> sim)
 #   app       scenarios, flights, the block registry (-> all of the above)
-#   cab       the cab's cards, channels, cab file, I/O node (-> sim, sources)
+#   net       wire formats, geodesy, UDP (-> sim)
+#   safety    the one force safety stage, its outputs and watchdog (-> sim)
+#   cab       the cab's cards, channels, cab file, I/O node (-> sim, sources, safety)
 #   render    GL contexts, scene, views (-> sim)
 #   hud       symbology (-> render)
 #   view      frames: scene + HUD composed, off-screen runs (-> render, hud)
@@ -40,9 +42,13 @@ pheagle_layer(pheagle_control control)
 target_link_libraries(pheagle_control PUBLIC pheagle_sim)
 pheagle_layer(pheagle_sources sources)
 target_link_libraries(pheagle_sources PUBLIC pheagle_sim)
+# The force safety stage: the only way to a force output (docs/feel.md).
+pheagle_layer(pheagle_safety safety)
+target_link_libraries(pheagle_safety PUBLIC pheagle_sim)
+
 # Inceptors read SDL's joystick and event APIs, which need no window.
 pheagle_layer(pheagle_io io)
-target_link_libraries(pheagle_io PUBLIC pheagle_sim PkgConfig::PHEAGLE_SDL2_CORE)
+target_link_libraries(pheagle_io PUBLIC pheagle_sim pheagle_safety PkgConfig::PHEAGLE_SDL2_CORE)
 # Stick force feel, cueing and the simulated stick (src/feel, docs/feel.md):
 # force commands only; the safety stage is the one writer of force outputs.
 pheagle_layer(pheagle_feel feel)
@@ -63,13 +69,13 @@ target_link_libraries(pheagle_net PUBLIC pheagle_sim Eigen3::Eigen fmt::fmt Thre
 
 pheagle_layer(pheagle_app app)
 target_link_libraries(pheagle_app PUBLIC pheagle_sim pheagle_fdm pheagle_control pheagle_sources
-  pheagle_io pheagle_feel pheagle_analysis pheagle_net)
+  pheagle_io pheagle_feel pheagle_analysis pheagle_net pheagle_safety)
 
 # The cab's cards (register drivers, sim/port/comedi backends), the cab
 # file, the channel math and the I/O node transport (asio UDP).
 pheagle_layer(pheagle_cab cab)
 pkg_check_modules(COMEDILIB REQUIRED IMPORTED_TARGET comedilib)
-target_link_libraries(pheagle_cab PUBLIC pheagle_sim pheagle_sources PRIVATE PkgConfig::COMEDILIB)
+target_link_libraries(pheagle_cab PUBLIC pheagle_sim pheagle_sources pheagle_safety PRIVATE PkgConfig::COMEDILIB)
 # asio is header-only (libasio-dev), used without Boost.
 target_compile_definitions(pheagle_cab PUBLIC ASIO_STANDALONE ASIO_NO_DEPRECATED)
 # The cab blocks and the cab station are the app's (the registry, [cab]).
@@ -77,7 +83,7 @@ target_link_libraries(pheagle_app PUBLIC pheagle_cab)
 
 # Everything without a GL or window dependency, for tests and benchmarks.
 add_library(pheagle_core INTERFACE)
-target_link_libraries(pheagle_core INTERFACE pheagle_app pheagle_cab pheagle_net)
+target_link_libraries(pheagle_core INTERFACE pheagle_app pheagle_cab pheagle_net pheagle_safety)
 
 # GL context backends, scene, HUD, frames, instructor UI.
 include(${PROJECT_SOURCE_DIR}/cmake/render_deps.cmake OPTIONAL)

@@ -14,7 +14,7 @@ function(pheagle_area_tests area)
   target_compile_definitions(${area}_tests PRIVATE
     PHEAGLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PHEAGLE_BINARY="$<TARGET_FILE:pheagle>")
-  if(area STREQUAL "cli" OR area STREQUAL "analysis" OR area STREQUAL "batch")
+  if(area STREQUAL "cli" OR area STREQUAL "analysis" OR area STREQUAL "batch" OR area STREQUAL "safety")
     add_dependencies(${area}_tests pheagle)  # these tests run the executable
   endif()
   set(props LABELS ${area})
@@ -37,6 +37,7 @@ pheagle_area_tests(io)
 pheagle_area_tests(analysis)
 pheagle_area_tests(cli)
 pheagle_area_tests(cab)
+pheagle_area_tests(safety)
 if(TARGET cab_tests)
   target_link_libraries(cab_tests PRIVATE pheagle_cab)
   add_dependencies(cab_tests pheagle)  # the CLI tests run the executable

@@ -12,6 +12,7 @@ void register_io_blocks(BlockRegistry& registry);            // io/io_blocks.cpp
 void register_feel_blocks(BlockRegistry& registry);          // feel/feel_blocks.cpp
 void register_net_blocks(BlockRegistry& registry);           // net/net_blocks.cpp
 void register_cab_blocks(BlockRegistry& registry);           // cab/cab_blocks.cpp
+void register_safety_blocks(BlockRegistry& registry);        // safety/safety_blocks.cpp
 
 const BlockRegistry& all_blocks() {
   static const BlockRegistry registry = [] {
@@ -24,6 +25,7 @@ const BlockRegistry& all_blocks() {
     register_feel_blocks(r);
     register_net_blocks(r);
     register_cab_blocks(r);
+    register_safety_blocks(r);
     return r;
   }();
   return registry;

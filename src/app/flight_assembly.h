@@ -10,6 +10,7 @@
 
 #include "app/flight_session.h"
 #include "cab/cab_station.h"
+#include "safety/force_safety.h"
 #include "app/scenario.h"
 #include "io/switchable_recorder.h"
 #include "net/network_channels.h"
@@ -30,6 +31,10 @@ struct AssembledFlight {
   std::filesystem::path out;
   // The cab station the cab blocks bind (app/cab_station_setup.h); null without cab blocks.
   std::unique_ptr<cab::CabStation> cab;
+  // The stick forces' one safety stage (null: no force_safety block), bound
+  // to the sim and the session; it outlives both. Outputs (haptic, the cab
+  // station) are the caller's to add before the session runs.
+  std::unique_ptr<safety::ForceSafety> forces;
   std::unique_ptr<Simulation> sim;
   // The sockets of the scenario's publishing blocks ([network.*]), bound to the run.
   std::unique_ptr<net::NetworkChannels> network;

@@ -21,6 +21,15 @@
 // (FlightRunOptions::end_on_crash) ends there instead; a scenario with
 // [sim] stop_below_ground = false flies on (set_stop_on_crash(false)).
 //
+// Stick forces (safety/force_safety.h, when the scenario has a force_safety
+// block): the session tells the one safety stage what happens to the flight.
+// Pause, a crash and kForcesOff hold the forces at zero until resume, reset
+// and kForcesOn; reset and restore ramp them out and in again; so does a
+// streak of kOverrunStreak late ticks. When the sim does not step (paused,
+// crashed, frozen) the stage still ticks, so its ramps go on. When the loop
+// ends (duration, kStop, a signal, a freeze) the flight goes on stepping and
+// recording until the forces are at zero (app/force_safety_binding.h).
+//
 // A time-scale change takes effect from the next deadline. Reset restores the
 // state saved at construction (the trimmed start); parameters changed live
 // keep their values until a kResetParams command puts back the load-time ones.
@@ -46,8 +55,11 @@
 #include "sim/recording_control.h"
 #include "sim/signal_mirror.h"
 #include "sim/simulation.h"
+#include "safety/force_safety.h"
 
 namespace pheagle {
+
+class RealtimePacer;
 
 struct FlightStats {
   long ticks = 0, steps = 0;
@@ -79,6 +91,11 @@ struct FlightStats {
   // just before a tick (ui/input_poll_schedule.h).
   std::int64_t tick_due_ns = 0, tick_period_ns = 0;
   std::array<char, 160> message{};  // the last command's result ("" = none)
+  // Stick forces (a force_safety block): what reaches the outputs, and why zero.
+  bool has_forces = false, forces_off = false;
+  std::array<double, 3> force_lbf{};  // pitch, roll, yaw
+  std::uint32_t force_stop_causes = 0;  // safety/stop_cause.h bits
+  long force_watchdog_trips = 0;
 };
 
 struct FlightRunOptions {
@@ -116,6 +133,9 @@ class FlightSession {
   // block to `joystick` and of any other block to `keyboard` (either may be
   // null); returns how many were bound.
   int bind_inceptors(InceptorChannel* joystick, InceptorChannel* keyboard);
+  // The process's force safety, bound to the diagram (must outlive the session).
+  void set_force_safety(safety::ForceSafety* forces) { forces_ = forces; }
+  static constexpr int kOverrunStreak = 3;
 
   // One tick without pacing (tests, batch): false once the state froze or a
   // kStop arrived.
@@ -145,6 +165,8 @@ class FlightSession {
   void track_stick();
   void note_recording();
   void publish_mirror();
+  void tell_forces(const Command& c);
+  void wind_down_forces(RealtimePacer* pacer, const std::atomic<int>& stop);
 
   Simulation& sim_;
   std::string vehicle_;
@@ -161,6 +183,8 @@ class FlightSession {
   CommandQueue& commands_;
   std::vector<StepObserver*> observers_;
   RecordingControl* recording_ = nullptr;
+  safety::ForceSafety* forces_ = nullptr;
+  int overrun_streak_ = 0;
   Publisher publisher_;
   SignalMirror* mirror_ = nullptr;
   FlightStats stats_;

@@ -6,9 +6,11 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
+#include <optional>
 #include <spdlog/spdlog.h>
 
 #include "net/network_channels.h"
+#include "app/force_safety_binding.h"
 #include "cli/data_file_option.h"
 #include "cli/subcommands.h"
 #include "io/csv_recorder.h"
@@ -85,6 +87,17 @@ int run_scenario(const RunArgs& a) {
   sim.initialize();
   const net::NetworkChannels network(sim);  // the scenario's [network.*] blocks send from the first step
   const auto cab_station = attach_cab_station(sim, sc.cab, sc.dt_s);  // null unless a cab block binds one
+  // Stick forces: the one safety stage, its watchdog, and the ramp to zero
+  // after the last step (recorded) whatever ended the run.
+  const bool realtime = a.realtime || sc.realtime;
+  std::unique_ptr<safety::ForceSafety> forces = make_force_safety(sim, realtime);
+  std::optional<ForceWindDown> forces_wind_down;
+  if (forces) {
+    // Real time only: a batch run's recorded forces must not depend on how
+    // fast the machine steps (a rendered frame can take over 50 ms).
+    if (realtime) forces->start_watchdog();
+    forces_wind_down.emplace(*forces);
+  }
 
   std::vector<StepObserver*> observers;
   std::unique_ptr<CsvRecorder> recorder;
@@ -129,7 +142,8 @@ int run_scenario(const RunArgs& a) {
   install_stop_handlers();
   RunOptions opt;
   opt.duration_s = sc.duration_s;
-  opt.realtime = a.realtime || sc.realtime;
+  opt.realtime = realtime;
+  if (forces_wind_down) opt.wind_down = &*forces_wind_down;
   opt.time_scale = sc.time_scale;
   opt.stop_on_crash = sc.stop_below_ground;
   opt.progress = !a.quiet && isatty(STDOUT_FILENO) && !opt.realtime;

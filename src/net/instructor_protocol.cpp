@@ -242,8 +242,9 @@ std::string encode_command(const Command& c, std::optional<std::int64_t> id) {
       j["scale"] = c.time_scale;
       break;
     case CommandKind::kForcesOff:
+    case CommandKind::kForcesOn:
       cmd(InstructorCommand::forces_off);
-      j["on"] = c.forces_off;
+      j["on"] = c.kind == CommandKind::kForcesOff;
       break;
   }
   return j.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";

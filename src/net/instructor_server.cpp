@@ -403,10 +403,13 @@ std::string InstructorServer::Impl::apply(Client& c, const InstructorRequest& r,
       if (!opt.choose_flight) return "flight: this sim flies one scenario (no window, no catalog): nothing to choose";
       return opt.choose_flight(r.name);
     case InstructorCommand::forces_off:
-      // The note travels with the reply: until a block declares force
-      // outputs, the command is queued and changes nothing.
-      reply["note"] = "queued; this flight drives no force outputs, so nothing changes";
-      return push(Command::set_forces_off(r.on));
+      // The note travels with the reply; the flight's own note (in the
+      // status message) says whether it has forces to switch.
+      reply["note"] = r.on ? "queued: the stick forces ramp to zero within 100 ms and stay there "
+                             "(a flight with no force outputs has nothing to switch)"
+                           : "queued: the stick forces ramp in over 1 s "
+                             "(a flight with no force outputs has nothing to switch)";
+      return push(Command::simple(r.on ? CommandKind::kForcesOff : CommandKind::kForcesOn));
     case InstructorCommand::subscribe:
       if (std::string e = c.subscribe(r.signals, r.rate_hz); !e.empty()) return e;
       reply["signals"] = r.signals;

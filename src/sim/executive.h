@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sim/simulation.h"
+#include "sim/wind_down.h"
 
 namespace pheagle {
 
@@ -34,6 +35,10 @@ struct RunOptions {
   // ground) ends the run; false flies on with a warning ([sim]
   // stop_below_ground = false, for validation runs).
   bool stop_on_crash = true;
+
+  // After the loop: extra steps, recorded and paced, while it wants them
+  // (the force ramp to zero, sim/wind_down.h); null = none.
+  WindDown* wind_down = nullptr;
 };
 
 struct RunReport {

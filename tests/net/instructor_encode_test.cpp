@@ -46,10 +46,10 @@ TEST(InstructorEncode, EveryQueueCommandReadsBackAsItsRequest) {
   EXPECT_NEAR(*r.heading_deg, 90, 1e-12);
 
   EXPECT_DOUBLE_EQ(read_back(Command::scale_time(0.25)).scale, 0.25);
-  const InstructorRequest f = read_back(Command::set_forces_off(false));
+  const InstructorRequest f = read_back(Command::simple(CommandKind::kForcesOn));
   EXPECT_EQ(f.command, InstructorCommand::forces_off);
   EXPECT_FALSE(f.on);
-  EXPECT_TRUE(read_back(Command::set_forces_off(true)).on);
+  EXPECT_TRUE(read_back(Command::simple(CommandKind::kForcesOff)).on);
 }
 
 TEST(InstructorEncode, WhatTheProtocolDoesNotCarryEncodesAsNothing) {
