@@ -14,7 +14,8 @@ namespace {
 std::string num(double v) { return fmt::format("{:.17g}", v); }
 }  // namespace
 
-TrimRequest read_trim_request(const Config& t, const SixDofModel& model, const Us76Atmosphere& atmosphere,
+TrimRequest read_trim_request(const Config& t, const SixDofModel& model, double default_alt_ft,
+                              const Us76Atmosphere& atmosphere,
                               double air_alt_offset_ft) {
   TrimRequest rq;
   rq.where = t.place();
@@ -22,7 +23,7 @@ TrimRequest read_trim_request(const Config& t, const SixDofModel& model, const U
     t.fail("speed", "either vt_fps or speed (the same thing)", "both");
   rq.vt_fps = t.has("speed") ? t.number("speed", "ft/s") : t.number("vt_fps", model.sad.u1_fps, "ft/s");
   if (!(rq.vt_fps > 0)) t.fail(t.has("speed") ? "speed" : "vt_fps", "a true airspeed > 0", t.describe(t.has("speed") ? "speed" : "vt_fps"));
-  rq.alt_ft = t.number("alt_ft", model.sad.alt_ft, "ft");
+  rq.alt_ft = t.number("alt_ft", default_alt_ft, "ft");
   if (!(rq.alt_ft >= -16404 && rq.alt_ft <= 282152))
     t.fail("alt_ft", "an altitude from -16404 ft to 282152 ft (-5 to 86 km, the atmosphere's range)",
            t.describe("alt_ft"));
@@ -68,7 +69,8 @@ TrimResult trim_scenario_aircraft(const Config& trim, const Config& aircraft_par
   const auto* a = dynamic_cast<const SixDofBlock*>(aircraft.get());
   const auto* m = dynamic_cast<const AtmosphereBlock*>(air.get());
   PHEAGLE_ASSERT(a && m);
-  const TrimRequest rq = read_trim_request(trim, a->model(), m->model(), m->alt_offset_ft());
+  const TrimRequest rq =
+      read_trim_request(trim, a->model(), a->initial_condition().alt_ft, m->model(), m->alt_offset_ft());
   const TrimOptions opt = read_trim_options(trim);
   trim.check_all_used();
   return trim_sixdof(a->model(), rq, opt);
@@ -77,8 +79,11 @@ TrimResult trim_scenario_aircraft(const Config& trim, const Config& aircraft_par
 void check_initial_with_trim(const Config& initial, const Config& trim) {
   for (const auto& k : initial.keys()) {
     if (k == "north_ft" || k == "east_ft" || k == "psi") continue;
-    initial.fail(k, "only north_ft, east_ft or psi in [initial] when [trim] (at " + trim.place().str() +
-                        ") sets the flight condition",
+    // The altitude may be the scenario's: the trim is flown there (a class's
+    // 4000 ft), unless [trim] names its own.
+    if (k == "alt_ft" && !trim.has("alt_ft")) continue;
+    initial.fail(k, "only north_ft, east_ft, psi (or alt_ft, when [trim] has none) in [initial] when [trim] (at " +
+                        trim.place().str() + ") sets the flight condition",
                  "'" + k + "'");
   }
 }

@@ -27,7 +27,10 @@ namespace pheagle {
 // The request of a [trim] table for `model` (defaults above); density from
 // `atmosphere` at the trim altitude. Reads every key it accepts.
 // air_alt_offset_ft: the atmosphere block's alt_offset_ft (its air is that of alt_ft - offset).
-TrimRequest read_trim_request(const Config& trim, const SixDofModel& model, const Us76Atmosphere& atmosphere,
+// The altitude defaults to `default_alt_ft` (the 6-DOF's initial altitude:
+// [initial] alt_ft, or the SAD's).
+TrimRequest read_trim_request(const Config& trim, const SixDofModel& model, double default_alt_ft,
+                              const Us76Atmosphere& atmosphere,
                               double air_alt_offset_ft = 0);
 TrimOptions read_trim_options(const Config& trim);
 

@@ -187,6 +187,8 @@ std::optional<double> quantity_of(const toml::node& n, std::string_view unit, st
 static void warn_if_bare_angle(const toml::node& n, std::string_view key, double rad, const SourcePlace& where,
                         std::set<std::string>& warned) {
   if (!(std::abs(rad) > 0.5)) return;
+  // A key that names its unit (phase_rad, theta_cmd_rad) means radians.
+  if (key.ends_with("_rad")) return;
   std::string text;
   if (n.is_number()) {
     text = node_text(n);

@@ -161,7 +161,7 @@ double recorded_flight_step_s(const std::string& csv_file, const std::string& ti
 }
 
 BlockType recorded_flight_block_type() {
-  return BlockType{"recorded_flight", "source",
+  return BlockType{"recorded_flight", "replay",
                    "a vehicle played back from a recorded run or flight-test CSV (the views and network see it fly)",
                    kEquations, "file = \"../tests/data/sources/recorded_flight.csv\"\n",
                    [](const std::string& name, const Config& p, const LoadContext& load) {

@@ -135,8 +135,11 @@ namespace {
 // The whole scenario diagram (6-DOF + atmosphere + control sources) linearized
 // through Diagram::evaluate must match the pure-function route, except in the
 // altitude column: the diagram's atmosphere makes density fall with height.
+// The SAD's own thrust law (thrust independent of the air) keeps that
+// column's formula exact; the propeller's thrust changes with density too.
 TEST(LinearizeDiagram, SixdofScenarioMatchesThePureFunctionRoute) {
-  Scenario sc = load_scenario(std::string(PHEAGLE_SOURCE_DIR) + "/scenarios/navion_trim_cruise.toml");
+  Scenario sc = load_scenario(std::string(PHEAGLE_SOURCE_DIR) + "/scenarios/navion_trim_cruise.toml",
+                              {{"aircraft.thrust_model", "\"trim\""}});
   ASSERT_TRUE(sc.trim.has_value());
   const TrimResult trim = *sc.trim;
   Simulation sim(std::move(sc.diagram), sc.solver);

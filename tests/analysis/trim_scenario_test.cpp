@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "app/scenario.h"
+#include "fdm/rigid_body.h"
 #include "sim/simulation.h"
 #include "sim/units.h"
 
@@ -106,16 +107,29 @@ std::string load_error(const std::string& text) {
   return "";
 }
 
+// [initial] alt_ft without a [trim] altitude: the trim is flown there.
+TEST(TrimScenario, TheInitialAltitudeIsTheTrimAltitudeWhenTrimNamesNone) {
+  const Scenario sc = load_scenario_text("[aircraft]\nsad = \"navion.sad\"\n[trim]\nvt_fps = 176\n"
+                                         "[initial]\nalt_ft = 3000\n",
+                                         "t.toml", default_aircraft_dir());
+  ASSERT_TRUE(sc.trim.has_value());
+  EXPECT_NEAR(-sc.trim->state[rb::kDown], 3000.0, 1e-9);
+}
+
 TEST(TrimScenario, BadInputIsRefusedWithItsPlace) {
   std::string e = load_error("[aircraft]\nsad = \"navion.sad\"\n[trim]\nvt_fps = 60\n");
   EXPECT_NE(e.find("bad.toml:3"), std::string::npos) << e;
   EXPECT_NE(e.find("no trim for 60 ft/s"), std::string::npos) << e;
   EXPECT_NE(e.find("alpha"), std::string::npos) << e;
 
-  e = load_error("[aircraft]\nsad = \"navion.sad\"\n[trim]\nvt_fps = 150\n[initial]\nalt_ft = 500\n");
+  e = load_error("[aircraft]\nsad = \"navion.sad\"\n[trim]\nvt_fps = 150\n[initial]\nu_fps = 500\n");
   EXPECT_NE(e.find("bad.toml:6"), std::string::npos) << e;
-  EXPECT_NE(e.find("only north_ft, east_ft or psi"), std::string::npos) << e;
+  EXPECT_NE(e.find("only north_ft, east_ft, psi"), std::string::npos) << e;
   EXPECT_NE(e.find("bad.toml:3"), std::string::npos) << e;  // where [trim] is
+  EXPECT_NE(e.find("'u_fps'"), std::string::npos) << e;
+  // An altitude in both is refused at the [initial] one.
+  e = load_error("[aircraft]\nsad = \"navion.sad\"\n[trim]\nalt_ft = 3000\n[initial]\nalt_ft = 500\n");
+  EXPECT_NE(e.find("bad.toml:6"), std::string::npos) << e;
   EXPECT_NE(e.find("'alt_ft'"), std::string::npos) << e;
 
   e = load_error("[trim]\nvt_fps = 150\n");

@@ -3,6 +3,7 @@
 // recording holds every row up to and including the step below the ground.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -45,11 +46,17 @@ TEST(BelowGroundCli, RunStopsWithExit5AndTheRecordingEndsAtTheStepBelowTheGround
   }
   const auto r = run_pheagle("run " + (dir / "spiral.toml").string() + " --out " + (dir / "out").string() + " -q");
   EXPECT_EQ(r.code, 5) << r.output;
-  EXPECT_NE(r.output.find("below ground at t = 4.490 s (alt_ft = -0.00116529, ground_alt_ft = 0)"), std::string::npos)
-      << r.output;  // the step tests/sim/below_ground_test.cpp finds from the free flight
+  // The step tests/sim/below_ground_test.cpp finds from the free flight, and
+  // the altitude the recording's last row holds.
+  const std::string said = "below ground at t = 4.490 s (alt_ft = ";
+  const auto at = r.output.find(said);
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const double said_alt_ft = std::stod(r.output.substr(at + said.size()));
+  EXPECT_NE(r.output.find(", ground_alt_ft = 0)", at), std::string::npos) << r.output;
   const std::vector<double> alt = alt_column(dir / "out" / "run.csv");
   ASSERT_EQ(alt.size(), 450u);  // rows at t = 0 .. 4.49 s: every step, the last one below
   EXPECT_LT(alt.back(), 0.0);
+  EXPECT_NEAR(said_alt_ft, alt.back(), 1e-5 * std::abs(alt.back()) + 1e-9);
   for (size_t k = 0; k + 1 < alt.size(); ++k) ASSERT_GE(alt[k], 0.0) << "row " << k;
 
   // A validation run flies on: exit 0, the whole 30 s, and a warning.

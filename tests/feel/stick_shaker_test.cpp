@@ -16,7 +16,7 @@ namespace {
 // shaker starts at alpha = 12 deg, t = 12 s.
 struct ShakerRun {
   explicit ShakerRun(const std::string& toml) {
-    rig.source("alpha", [](double t) { return t * kRadPerDeg; });
+    rig.source("alpha", [](double time_s) { return time_s * kRadPerDeg; });
     rig.add("stick_shaker", "shaker", toml);
     rig.connect("shaker", "alpha_rad", "alpha.y");
     rig.build();

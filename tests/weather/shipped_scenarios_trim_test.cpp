@@ -36,7 +36,10 @@ std::vector<fs::path> sixdof_scenarios() {
     if (!root.has("aircraft")) continue;
     const Config ac = root.table("aircraft");
     if (ac.string("model", "sixdof") != "sixdof") continue;
-    if (root.table("initial").has("alt_ft")) continue;
+    // A runway start (on the gear, a few feet up) has no airborne trim; a
+    // class's scenario starts a few thousand feet up and trims there.
+    const Config initial = root.table("initial");
+    if (initial.has("alt_ft") && initial.number("alt_ft", "ft") < 100) continue;
     found.push_back(e.path());
   }
   std::sort(found.begin(), found.end());
@@ -90,9 +93,10 @@ TEST(ShippedScenariosTrim, UntrimmedTheThrottleHoldsTheSadTrimPoint) {
   EXPECT_NEAR(sim.signal("throttle.y").data[0], 0.65, 0.01);
   EXPECT_NEAR(sim.signal("aircraft.udot_fps2").data[0], 0.0, 1e-3);
   double max_dalt = 0, max_dv = 0;
+  const double alt0_ft = sim.signal("aircraft.alt_ft").data[0];  // the class's 4000 ft, in the SAD's air
   while (sim.time_s() < 30.0 - 1e-9) {
     sim.step();
-    max_dalt = std::max(max_dalt, std::abs(sim.signal("aircraft.alt_ft").data[0] - 2.153));
+    max_dalt = std::max(max_dalt, std::abs(sim.signal("aircraft.alt_ft").data[0] - alt0_ft));
     max_dv = std::max(max_dv, std::abs(sim.signal("aircraft.vt_fps").data[0] - 175.215));
   }
   EXPECT_LT(max_dalt, 2.0);
