@@ -252,10 +252,7 @@ void add_block_from_table(DiagramBuilder& builder, const std::string& name, cons
     if (block->num_discrete_states() == 0)
       table.fail("every", "a block with discrete states (only discrete updates run at a slower rate)",
                  "every = " + std::to_string(every) + " on a '" + type + "' block");
-    struct Access : Block {
-      static void set_every(Block& b, int n) { static_cast<Access&>(b).set_update_every(n); }
-    };
-    Access::set_every(*block, every);
+    block->set_update_every(every);
   }
   builder.add(std::move(block), table.place());
   if (table.has("inputs")) {

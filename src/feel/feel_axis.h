@@ -75,7 +75,6 @@ class FeelAxisBlock final : public Block {
   Param feedback_gain_, feedback_ref_, qbar_ref_, trim_rate_, trim_offset_, max_force_, travel_;
   bool has_feedback_ = false;
   double h_s_ = 0.01;
-  double tau_floor_s_ = 0.005;
 };
 
 BlockType feel_axis_block_type();

@@ -121,6 +121,9 @@ class Block {
 
   // Discrete updates run every update_every() base steps (multi-rate).
   int update_every() const { return update_every_; }
+  // Before the block is added to a diagram: its own rate, or a scenario's
+  // `every` key (the one setting a block's user may change after making it).
+  void set_update_every(int base_steps);
   // Sample period of the discrete update, known after the diagram is built.
   double sample_period_s() const { return sample_period_s_; }
 
@@ -183,7 +186,6 @@ class Block {
   void set_feedthrough(OutputPort output, std::vector<InputPort> from);
   void set_meaning(OutputPort output, OutputMeaning meaning);
   void set_perturbation_param(Param p) { perturbation_param_ = p.index; }
-  void set_update_every(int base_steps);
 
  private:
   friend class DiagramBuilder;

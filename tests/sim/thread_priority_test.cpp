@@ -52,6 +52,10 @@ TEST(ThreadPriority, LockedMemoryCoversWhatTheProcessHadTouched) {
   // real-time test may have locked first (once per process).
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "AddressSanitizer intercepts mlockall as a no-op";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)  // clang's spelling
+  GTEST_SKIP() << "AddressSanitizer intercepts mlockall as a no-op";
+#endif
 #endif
   if (locked_memory_kb() > 0) GTEST_SKIP() << "memory was locked earlier in this process";
   std::vector<char> block(8 << 20);  // resident before the lock, as the flight's diagram is
