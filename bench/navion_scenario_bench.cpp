@@ -61,48 +61,12 @@ BENCHMARK(BM_NavionScenarioStepWithCsvRow);
 // The same arithmetic the scenario does, by hand: RK4 of the 6-DOF with the
 // US76 density at each stage's altitude (the scenario's atmosphere block),
 // no framework. The gap to BM_NavionScenarioStep is the framework's cost.
-void BM_BareRk4WithAtmosphere(benchmark::State& state) {
-  const SadData sad = load_sad_file(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft" / "navion.sad");
-  const SixDofModel m = SixDofModel::from_sad(sad);
-  const Us76Atmosphere atm(Us76Atmosphere::kStdSeaLevelTemperature_K, 101325.0);
-  SixDofInputs in;
-  in.elevator_rad = -0.01;
-  const double dt = 0.01;
-  RigidBodyState x = sad_trim_state(sad);
-  const RigidBodyState x0 = x;
-  RigidBodyState k1, k2, k3, k4, xs;
-  auto f = [&](const RigidBodyState& s, RigidBodyState& k) {
-    in.density_slugft3 = atmosphere_at_ft(atm, -s[rb::kDown]).density_slugft3;
-    sixdof_derivatives(m, s.data(), in, k.data(), nullptr);
-  };
-  long n = 0, total = 0;
-  for (auto _ : state) {
-    f(x, k1);
-    xs = x + 0.5 * dt * k1;
-    f(xs, k2);
-    xs = x + 0.5 * dt * k2;
-    f(xs, k3);
-    xs = x + dt * k3;
-    f(xs, k4);
-    x += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-    normalize_attitude(x.data());
-    if (++n == 100000) {
-      x = x0;
-      n = 0;
-    }
-    ++total;
-    benchmark::DoNotOptimize(x.data());
-  }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsRate);
-}
-BENCHMARK(BM_BareRk4WithAtmosphere);
-
-// As above, plus what the scenario's step also computes once a step for
+// With `outputs`, also what the scenario's step computes once a step for
 // whoever reads it (recorder, HUD, publishers): the 6-DOF's outputs at the
-// new state (Euler angles, alpha, beta, airspeed, NED velocity). The
-// scenario evaluates these at every step boundary; a fair "same arithmetic
-// by hand" includes them.
-void BM_BareRk4WithAtmosphereAndOutputs(benchmark::State& state) {
+// new state (Euler angles, alpha, beta, airspeed, NED velocity, and the
+// aux data of the first stage). The scenario evaluates these at every step
+// boundary, so a fair "same arithmetic by hand" includes them.
+void bare_rk4(benchmark::State& state, bool outputs) {
   const SadData sad = load_sad_file(std::filesystem::path(PHEAGLE_SOURCE_DIR) / "aircraft" / "navion.sad");
   const SixDofModel m = SixDofModel::from_sad(sad);
   const Us76Atmosphere atm(Us76Atmosphere::kStdSeaLevelTemperature_K, 101325.0);
@@ -120,7 +84,7 @@ void BM_BareRk4WithAtmosphereAndOutputs(benchmark::State& state) {
   std::array<double, 9> out{};
   long n = 0, total = 0;
   for (auto _ : state) {
-    f(x, k1, &aux);
+    f(x, k1, outputs ? &aux : nullptr);
     xs = x + 0.5 * dt * k1;
     f(xs, k2, nullptr);
     xs = x + 0.5 * dt * k2;
@@ -129,14 +93,16 @@ void BM_BareRk4WithAtmosphereAndOutputs(benchmark::State& state) {
     f(xs, k4, nullptr);
     x += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
     normalize_attitude(x.data());
-    const Quaternion4 q = x.segment<4>(rb::kQ0);
-    const EulerAngles e = euler_from_quaternion(q);
-    const Eigen::Vector3d vel = x.segment<3>(rb::kU);
-    const Eigen::Vector3d vned = body_from_ned(q).transpose() * vel;
-    out = {e.phi_rad, e.theta_rad, e.psi_rad, angle_of_attack_rad(x[rb::kU], x[rb::kW]),
-           sideslip_rad(x[rb::kU], x[rb::kV], x[rb::kW]), vel.norm(), vned[0], vned[1], vned[2]};
-    benchmark::DoNotOptimize(out.data());
-    benchmark::DoNotOptimize(aux);
+    if (outputs) {
+      const Quaternion4 q = x.segment<4>(rb::kQ0);
+      const EulerAngles e = euler_from_quaternion(q);
+      const Eigen::Vector3d vel = x.segment<3>(rb::kU);
+      const Eigen::Vector3d vned = body_from_ned(q).transpose() * vel;
+      out = {e.phi_rad, e.theta_rad, e.psi_rad, angle_of_attack_rad(x[rb::kU], x[rb::kW]),
+             sideslip_rad(x[rb::kU], x[rb::kV], x[rb::kW]), vel.norm(), vned[0], vned[1], vned[2]};
+      benchmark::DoNotOptimize(out.data());
+      benchmark::DoNotOptimize(aux);
+    }
     if (++n == 100000) {
       x = x0;
       n = 0;
@@ -146,6 +112,9 @@ void BM_BareRk4WithAtmosphereAndOutputs(benchmark::State& state) {
   }
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(total), benchmark::Counter::kIsRate);
 }
+void BM_BareRk4WithAtmosphere(benchmark::State& state) { bare_rk4(state, false); }
+void BM_BareRk4WithAtmosphereAndOutputs(benchmark::State& state) { bare_rk4(state, true); }
+BENCHMARK(BM_BareRk4WithAtmosphere);
 BENCHMARK(BM_BareRk4WithAtmosphereAndOutputs);
 
 }  // namespace
